@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// Bodies of the templates in inertia.h. Include only from .cc files that instantiate them.
+
+#include "models/chain_spatial.h"
+#include "models/inertia.h"
+#include "models/kinematics_impl.h"
+
+namespace robocert::models {
+
+template <typename T>
+MatrixX<T> Inertia(const RobotModel<T>& robot, const VectorX<T>& q) {
+  using namespace spatial;
+  const int n = robot.dof();
+  const ChainKinematics<T> fk = ForwardKinematics(robot, q);
+  const std::vector<SpatialInertia<T>> composite = CompositeInertias(robot, fk);
+  std::vector<Motion<T>> S;
+  S.reserve(n);
+  for (int i = 0; i < n; ++i) S.push_back(JointMotion(robot, fk, i));
+  MatrixX<T> M(n, n);
+  for (int i = 0; i < n; ++i) {
+    const Force<T> F = Apply(composite[i], S[i]);
+    for (int j = 0; j <= i; ++j) {
+      M(i, j) = Dot(S[j], F);
+      M(j, i) = M(i, j);
+    }
+  }
+  return M;
+}
+
+template <typename T>
+std::vector<MatrixX<T>> InertiaDerivatives(const RobotModel<T>& robot, const VectorX<T>& q) {
+  using namespace spatial;
+  const int n = robot.dof();
+  const ChainKinematics<T> fk = ForwardKinematics(robot, q);
+  const std::vector<SpatialInertia<T>> composite = CompositeInertias(robot, fk);
+  std::vector<Motion<T>> S;
+  std::vector<Force<T>> F;  // F_k = I^C_k S_k
+  for (int k = 0; k < n; ++k) {
+    S.push_back(JointMotion(robot, fk, k));
+    F.push_back(Apply(composite[k], S.back()));
+  }
+  std::vector<MatrixX<T>> D(n, MatrixX<T>::Constant(n, n, T(0.0)));
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j <= k; ++j) {
+        if (i <= j) continue;  // the subchain of j and k moves rigidly with q_i
+        T value;
+        if (i <= k) {
+          value = Dot(S[j], Cross(S[i], F[k]));
+        } else {
+          value = Dot(S[j], Cross(S[i], Apply(composite[i], S[k])) -
+                                Apply(composite[i], Cross(S[i], S[k])));
+        }
+        D[i](k, j) = value;
+        D[i](j, k) = value;
+      }
+    }
+  }
+  return D;
+}
+
+template <typename T>
+T KineticEnergy(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd) {
+  return T(0.5) * qd.dot(Inertia(robot, q) * qd);
+}
+
+}  // namespace robocert::models

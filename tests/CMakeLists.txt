@@ -1,0 +1,28 @@
+# One GoogleTest executable per *_test.cc, named after the file; each test case is its own CTest
+# test (discovered when ctest runs, so the build does not execute anything).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(robocert_libraries models)
+foreach(folder controllers analysis proofs reports)
+  if(TARGET ${folder})
+    list(APPEND robocert_libraries ${folder})
+  endif()
+endforeach()
+
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${robocert_libraries} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ROBOCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ROBOCERT_CLI="$<TARGET_FILE:robocert>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+
+# Extra per-test needs (the KDL oracle, CLI checks) live next to the tests that need them.
+file(GLOB_RECURSE extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(file ${extra})
+  include(${file})
+endforeach()
