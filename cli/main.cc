@@ -1,2 +1,34 @@
+/// The robocert command line: subcommands from cli/*_command.cc; errors become exit codes here.
+
 #include <iostream>
-int main() { std::cout << "robocert\n"; }
+
+#include "cli/commands.h"
+#include "models/input_error.h"
+#include "models/version.h"
+
+int main(int argc, char** argv) {
+  using namespace robocert::cli;
+  CLI::App app{"robocert: certify the gains of robot-manipulator controllers"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "robocert " + robocert::Version() + " (git " +
+                                        robocert::GitCommit() + ")");
+  int exit_code = kOk;
+  AddModelCommand(app, &exit_code);
+  AddDynamicsCommand(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  } catch (const robocert::InputError& e) {
+    std::cerr << "robocert: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  return exit_code;
+}

@@ -1,0 +1,9 @@
+# Bounds over joint space, Lyapunov functions, regions of attraction, simulation, metrics.
+# Solver headers (Ipopt, CGAL, SuiteSparse) stay inside this folder's .cc files.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(TBB REQUIRED)
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(analysis ${sources})
+target_link_libraries(analysis PUBLIC models controllers
+                      PRIVATE PkgConfig::IPOPT TBB::tbb yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// The robocert subcommands. Each Add*Command registers one subcommand on `app`; its callback
+/// writes the process exit code to `*exit_code`. Bad input is thrown as robocert::InputError and
+/// turned into exit code 2 by main(), once.
+
+#include <CLI/CLI.hpp>
+
+namespace robocert::cli {
+
+/// Exit codes shared by every subcommand (the CI-gate contract, README "Exit codes").
+enum ExitCode : int {
+  kOk = 0,            ///< success; for certify: certified
+  kRejected = 1,      ///< certify: rejected or refuted; simulate: did not converge
+  kBadInput = 2,      ///< malformed input or arguments
+  kInconclusive = 3,  ///< certify: inconclusive; bounds: time limit reached before the gap
+};
+
+void AddModelCommand(CLI::App& app, int* exit_code);
+void AddDynamicsCommand(CLI::App& app, int* exit_code);
+
+}  // namespace robocert::cli
