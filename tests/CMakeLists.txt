@@ -14,7 +14,9 @@ endforeach()
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${robocert_libraries} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${robocert_libraries} GTest::gtest GTest::gmock GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  add_dependencies(${name} robocert)  # CLI-level tests run the real executable
   target_compile_definitions(${name} PRIVATE
     ROBOCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ROBOCERT_CLI="$<TARGET_FILE:robocert>")
