@@ -1,0 +1,100 @@
+#include "models/catalog.h"
+
+#include <cmath>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "models/gravity.h"
+#include "models/inertia.h"
+#include "models/input_error.h"
+#include "models/robot_urdf.h"
+#include "models/robot_yaml.h"
+
+namespace robocert::models {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+const std::string kRobots = std::string(ROBOCERT_SOURCE_DIR) + "/data/robots/";
+
+TEST(Catalog, NamesAreTheStemsOfTheRobotFiles) {
+  EXPECT_THAT(CatalogNames(), ElementsAre("cicese-2dof", "iiwa14", "pendulum", "ucsc-exo-7dof"));
+}
+
+TEST(Catalog, EveryRobotLoadsWithACatalogSource) {
+  for (const std::string& name : CatalogNames()) {
+    const RobotModel<double> robot = CatalogRobot(name);
+    EXPECT_EQ(robot.source, "catalog:" + name);
+    EXPECT_GE(robot.dof(), 1) << name;
+    EXPECT_EQ(LoadRobot(name).source, "catalog:" + name);
+  }
+}
+
+// The embedded text is the file on disk: same model, field for field (the hash covers every
+// number and name, not the source).
+TEST(Catalog, EmbeddedRobotsEqualTheFilesOnDisk) {
+  for (const char* name : {"cicese-2dof", "pendulum", "ucsc-exo-7dof"}) {
+    EXPECT_EQ(ModelHash(CatalogRobot(name)), ModelHash(LoadRobot(kRobots + name + ".yaml")));
+  }
+  UrdfOptions options;
+  options.tip_link = "iiwa_link_ee";
+  EXPECT_EQ(ModelHash(CatalogRobot("iiwa14")),
+            ModelHash(LoadRobotUrdf(kRobots + "iiwa14.urdf", options)));
+}
+
+// data/robots/pendulum.yaml: M = m l²/3 = 1/3 kg·m², g(q) = m g0 (l/2) sin q.
+TEST(Catalog, PendulumMatchesItsClosedForm) {
+  const RobotModel<double> robot = CatalogRobot("pendulum");
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, angle(rng));
+    EXPECT_NEAR(Inertia(robot, q)(0, 0), 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(Gravity(robot, q)[0], 4.905 * std::sin(q[0]), 1e-14);
+  }
+}
+
+TEST(Catalog, UnknownNameListsTheCatalog) {
+  try {
+    CatalogRobot("puma560");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("\"puma560\""));
+    EXPECT_THAT(e.what(), HasSubstr("cicese-2dof, iiwa14, pendulum, ucsc-exo-7dof"));
+  }
+}
+
+TEST(Catalog, LoadRobotRejectsANameThatIsNeitherRobotNorFile) {
+  try {
+    LoadRobot("puma560");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "puma560");
+    EXPECT_THAT(e.what(), HasSubstr("cicese-2dof, iiwa14, pendulum, ucsc-exo-7dof"));
+    EXPECT_THAT(e.what(), HasSubstr(".yaml, .yml or .urdf"));
+  }
+}
+
+TEST(Catalog, LoadRobotNamesAMissingFile) {
+  for (const char* path : {"/nonexistent/arm.yaml", "/nonexistent/arm.yml", "/nonexistent/arm.urdf"}) {
+    try {
+      LoadRobot(path);
+      FAIL() << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_THAT(e.what(), HasSubstr("cannot be opened"));
+    }
+  }
+}
+
+TEST(Catalog, LoadRobotReadsYamlAndUrdfPaths) {
+  EXPECT_EQ(LoadRobot(kRobots + "cicese-2dof.yaml").source, kRobots + "cicese-2dof.yaml");
+  // iiwa14.urdf ends in two welded frames: from a path, the tip must be chosen.
+  EXPECT_THROW(LoadRobot(kRobots + "iiwa14.urdf"), InputError);
+}
+
+}  // namespace
+}  // namespace robocert::models
