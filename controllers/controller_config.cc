@@ -1,0 +1,252 @@
+#include "controllers/controller_config.h"
+
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include "controllers/yaml_values.h"
+#include "models/input_error.h"
+
+namespace robocert::controllers {
+namespace {
+
+using models::YamlField;
+
+// Names of the unit of an angle and of a gain per angle, for messages.
+struct UnitNames {
+  double rad_per;     // radians per user angle unit
+  std::string angle;  // "deg" or "rad"
+};
+
+UnitNames Names(AngleUnits units) {
+  return {RadiansPer(units), units == AngleUnits::kDeg ? "deg" : "rad"};
+}
+
+// Gains per angle: value per user unit -> per radian.
+Eigen::VectorXd PerAngle(const Eigen::VectorXd& v, const UnitNames& u) { return v / u.rad_per; }
+
+std::optional<models::RobotModel<double>> GravityModel(const ControllerSpec& spec,
+                                                       const models::RobotModel<double>& robot) {
+  if (!spec.gravity_compensation) return std::nullopt;
+  return ChangedModel(robot, spec.gravity_model);
+}
+
+ModelChange ReadModelChange(const YamlField& field) {
+  field.ExpectMap({"mass_scale", "payload_mass"});
+  ModelChange change;
+  if (auto f = field.Optional("mass_scale")) {
+    change.mass_scale = ReadNonNegative(*f, "mass scale factor", true);
+  }
+  if (auto f = field.Optional("payload_mass")) {
+    change.payload_mass = ReadNonNegative(*f, "payload mass in kg", false);
+  }
+  return change;
+}
+
+// The keys every model-based law shares.
+void ReadGravityKeys(const YamlField& section, bool default_on, ControllerSpec* spec) {
+  spec->gravity_compensation = default_on;
+  if (auto f = section.Optional("gravity_compensation")) spec->gravity_compensation = ReadBool(*f);
+  if (auto f = section.Optional("gravity_model")) spec->gravity_model = ReadModelChange(*f);
+}
+
+std::vector<std::string> With(std::vector<std::string> keys, const std::vector<std::string>& more) {
+  keys.insert(keys.end(), more.begin(), more.end());
+  return keys;
+}
+const std::vector<std::string> kGravityKeys = {"gravity_compensation", "gravity_model"};
+
+PdParameters ReadPd(const YamlField& s, int n, const UnitNames& u) {
+  PdParameters p;
+  p.Kp = PerAngle(ReadGains(s.Required("kp"), n, "gains in N·m/" + u.angle, true), u);
+  p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
+  return p;
+}
+
+PidParameters ReadPidTerm(const YamlField& s, int n, const UnitNames& u, bool require_ki) {
+  PidParameters p;
+  p.Kp = PerAngle(ReadGains(s.Required("kp"), n, "gains in N·m/" + u.angle, true), u);
+  if (auto f = s.Optional("ki"); f || require_ki) {
+    p.Ki = PerAngle(ReadGains(f ? *f : s.Required("ki"), n, "gains in N·m/(" + u.angle + "·s)",
+                              false),
+                    u);
+  } else {
+    p.Ki = Eigen::VectorXd::Zero(n);
+  }
+  p.Kd = PerAngle(ReadGains(s.Required("kd"), n, "gains in N·m·s/" + u.angle, false), u);
+  return p;
+}
+
+ReyesParameters ReadReyes(const YamlField& s, int n, const UnitNames& u, ReyesShape shape) {
+  ReyesParameters p;
+  p.shape = shape;
+  p.Kp = ReadGains(s.Required("kp"), n, "gains in N·m", true);
+  p.Kv = ReadGains(s.Required("kv"), n, "gains in N·m", true);
+  p.lambda = PerAngle(ReadGains(s.Required("lambda"), n, "scalings in 1/" + u.angle, true), u);
+  p.lambda_v = p.lambda;
+  if (auto f = s.Optional("lambda_v")) {
+    p.lambda_v = PerAngle(ReadGains(*f, n, "scalings in s/" + u.angle, true), u);
+  }
+  return p;
+}
+
+FuzzyTunerParameters ReadTuner(const YamlField& field, const UnitNames& u, bool angle_input,
+                               const std::string& gain_unit) {
+  field.ExpectMap({"breakpoints", "outputs"});
+  const YamlField p_field = field.Required("breakpoints");
+  const YamlField k_field = field.Required("outputs");
+  const Eigen::VectorXd p = ReadVector(p_field, 4, "breakpoints p1 <= p2 <= p3 <= p4 in " +
+                                                       (angle_input ? u.angle : std::string("")));
+  const Eigen::VectorXd k = ReadVector(k_field, 3, "outputs k1 <= k2 <= k3 in " + gain_unit);
+  FuzzyTunerParameters user;
+  for (int i = 0; i < 4; ++i) user.p[i] = p[i];
+  for (int i = 0; i < 3; ++i) user.k[i] = k[i];
+  // Check the order in the user's units, so the message shows the numbers as written.
+  ThrowIfInvalid(Validate(user, field.path()), field.source());
+  FuzzyTunerParameters si = user;
+  for (double& v : si.p) v *= u.rad_per;
+  for (double& v : si.k) v /= u.rad_per;
+  return si;
+}
+
+FuzzyPidParameters ReadFuzzyPid(const YamlField& s, int n, const UnitNames& u) {
+  FuzzyPidParameters p;
+  p.alpha = ReadNonNegative(s.Required("alpha"), "alpha in 1/s", true);
+  const YamlField joints = s.Required("joints");
+  const std::vector<YamlField> elements = joints.Elements();
+  if (static_cast<int>(elements.size()) != n) {
+    joints.Fail("a list of " + std::to_string(n) + " joints (the robot has " + std::to_string(n) +
+                    ")",
+                joints.Describe());
+  }
+  for (const YamlField& joint : elements) {
+    joint.ExpectMap({"kp", "kv", "ki"});
+    FuzzyPidJoint j;
+    j.kp = ReadTuner(joint.Required("kp"), u, true, "N·m/" + u.angle);
+    j.kv = ReadTuner(joint.Required("kv"), u, true, "N·m·s/" + u.angle);
+    j.ki = ReadTuner(joint.Required("ki"), u, true, "N·m/(" + u.angle + "·s)");
+    p.joints.push_back(j);
+  }
+  return p;
+}
+
+}  // namespace
+
+double RadiansPer(AngleUnits units) {
+  return units == AngleUnits::kDeg ? std::numbers::pi / 180.0 : 1.0;
+}
+
+std::vector<std::string> ControllerTypes() {
+  return {"pd",         "pd-gravity",      "pid",
+          "reyes-tanh", "reyes-sinh",      "reyes-atan",
+          "reyes-switching", "jacobian-transpose", "fuzzy-pid",
+          "summed-pid"};
+}
+
+ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) {
+  const UnitNames u = Names(units);
+  if (!s.Has("type")) s.Required("type");
+  const std::string type = ReadChoice(s.Required("type"), ControllerTypes());
+  ControllerSpec spec;
+  spec.type = type;
+  if (type == "pd") {
+    s.ExpectMap({"type", "kp", "kv"});
+    spec.parameters = ReadPd(s, n, u);
+  } else if (type == "pd-gravity") {
+    s.ExpectMap(With({"type", "kp", "kv"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    spec.parameters = ReadPd(s, n, u);
+  } else if (type == "pid") {
+    s.ExpectMap(With({"type", "kp", "ki", "kd", "form"}, kGravityKeys));
+    ReadGravityKeys(s, false, &spec);
+    PidParameters p = ReadPidTerm(s, n, u, true);
+    if (auto f = s.Optional("form")) {
+      p.form = ReadChoice(*f, {"velocity-damping", "error-derivative"}) == "error-derivative"
+                   ? PidForm::kErrorDerivative
+                   : PidForm::kVelocityDamping;
+    }
+    spec.parameters = p;
+  } else if (type == "reyes-tanh" || type == "reyes-sinh" || type == "reyes-atan") {
+    s.ExpectMap(With({"type", "kp", "kv", "lambda", "lambda_v"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    const ReyesShape shape = type == "reyes-tanh"   ? ReyesShape::kTanh
+                             : type == "reyes-sinh" ? ReyesShape::kSinh
+                                                    : ReyesShape::kAtan;
+    spec.parameters = ReadReyes(s, n, u, shape);
+  } else if (type == "reyes-switching") {
+    s.ExpectMap(With({"type", "kp", "kv", "lambda", "sigma"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    ReyesSwitchingParameters p;
+    p.Kp = ReadGains(s.Required("kp"), n, "gains in N·m", true);
+    p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
+    p.lambda = PerAngle(ReadGains(s.Required("lambda"), n, "scalings in 1/" + u.angle, true), u);
+    p.sigma = ReadGains(s.Required("sigma"), n, "switching levels in N·m", true);
+    spec.parameters = p;
+  } else if (type == "jacobian-transpose") {
+    s.ExpectMap(With({"type", "shape", "kp", "lambda", "kv", "lambda_v", "target"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    JacobianTransposeParameters p;
+    if (auto f = s.Optional("shape")) {
+      const std::string shape = ReadChoice(*f, {"tanh", "sinh", "atan"});
+      p.shape = shape == "tanh" ? ReyesShape::kTanh
+                : shape == "sinh" ? ReyesShape::kSinh
+                                  : ReyesShape::kAtan;
+    }
+    p.Kp = ReadGains(s.Required("kp"), 3, "task-space gains in N (x, y, z)", true);
+    p.lambda = ReadGains(s.Required("lambda"), 3, "task-space scalings in 1/m (x, y, z)", true);
+    p.Kv = ReadGains(s.Required("kv"), n, "gains in N·m", true);
+    p.lambda_v = PerAngle(ReadGains(s.Required("lambda_v"), n, "scalings in s/" + u.angle, true),
+                          u);
+    if (auto f = s.Optional("target")) p.target = f->Vector3("a tool-point target in m");
+    spec.parameters = p;
+  } else if (type == "fuzzy-pid") {
+    s.ExpectMap({"type", "alpha", "joints"});
+    spec.parameters = ReadFuzzyPid(s, n, u);
+  } else {  // summed-pid
+    s.ExpectMap(With({"type", "terms", "gravity_sign"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    SummedPidParameters p;
+    for (const YamlField& term : s.Required("terms").Elements(1)) {
+      term.ExpectMap({"name", "kp", "ki", "kd"});
+      if (auto f = term.Optional("name")) f->String("a name such as PD0");
+      PidParameters t = ReadPidTerm(term, n, u, false);
+      t.form = PidForm::kErrorDerivative;
+      p.terms.push_back(t);
+    }
+    if (auto f = s.Optional("gravity_sign")) {
+      p.gravity_sign = ReadChoice(*f, {"compensate", "literal"}) == "literal"
+                           ? LiYuGravitySign::kLiteral
+                           : LiYuGravitySign::kCompensate;
+    }
+    spec.parameters = p;
+  }
+  return spec;
+}
+
+std::unique_ptr<Controller> MakeController(const ControllerSpec& spec,
+                                           const models::RobotModel<double>& robot) {
+  const int n = robot.dof();
+  const auto g_hat = GravityModel(spec, robot);
+  if (const auto* p = std::get_if<PdParameters>(&spec.parameters)) {
+    return std::make_unique<PdGravity>(*p, g_hat, n);
+  }
+  if (const auto* p = std::get_if<PidParameters>(&spec.parameters)) {
+    return std::make_unique<Pid>(*p, g_hat, n);
+  }
+  if (const auto* p = std::get_if<ReyesParameters>(&spec.parameters)) {
+    return std::make_unique<ReyesFamily>(*p, g_hat, n);
+  }
+  if (const auto* p = std::get_if<ReyesSwitchingParameters>(&spec.parameters)) {
+    return std::make_unique<ReyesSwitching>(*p, g_hat, n);
+  }
+  if (const auto* p = std::get_if<JacobianTransposeParameters>(&spec.parameters)) {
+    return std::make_unique<JacobianTranspose>(*p, ChangedModel(robot, spec.gravity_model),
+                                               spec.gravity_compensation);
+  }
+  if (const auto* p = std::get_if<FuzzyPidParameters>(&spec.parameters)) {
+    return std::make_unique<FuzzyPid>(*p, n);
+  }
+  return std::make_unique<SummedPid>(std::get<SummedPidParameters>(spec.parameters), g_hat, n);
+}
+
+}  // namespace robocert::controllers

@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// The `controller:` section of a config file (docs/config.md): parsed, unit-converted and
+/// validated into a ControllerSpec, and turned into a Controller for a robot.
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "controllers/fuzzy_pid.h"
+#include "controllers/jacobian_transpose.h"
+#include "controllers/model_estimate.h"
+#include "controllers/pd_gravity.h"
+#include "controllers/pid.h"
+#include "controllers/reyes_family.h"
+#include "controllers/reyes_switching.h"
+#include "controllers/summed_pid.h"
+#include "models/robot_model.h"
+
+namespace robocert::models {
+class YamlField;
+}
+
+namespace robocert::controllers {
+
+/// The angle unit a config is written in (its `units:` key). Gains "per angle" are converted
+/// with the inverse factor: 17.45 N·m/deg = 17.45 · 180/π N·m/rad ≈ 1000 N·m/rad.
+enum class AngleUnits { kRad, kDeg };
+
+/// Radians per unit: 1 or π/180.
+double RadiansPer(AngleUnits units);
+
+/// The parameters of one controller type.
+using ControllerParameters =
+    std::variant<PdParameters, PidParameters, ReyesParameters, ReyesSwitchingParameters,
+                 JacobianTransposeParameters, FuzzyPidParameters, SummedPidParameters>;
+
+/// A parsed `controller:` section, in SI.
+struct ControllerSpec {
+  /// One of ControllerTypes(): "pd", "pd-gravity", "pid", "reyes-tanh", "reyes-sinh",
+  /// "reyes-atan", "reyes-switching", "jacobian-transpose", "fuzzy-pid", "summed-pid".
+  std::string type;
+  ControllerParameters parameters;
+  bool gravity_compensation{false};  ///< add ĝ(q) (on by default for the model-based laws)
+  ModelChange gravity_model;         ///< how ĝ's model differs from the robot (mis-estimation)
+};
+
+/// The controller type names accepted in `controller.type`.
+std::vector<std::string> ControllerTypes();
+
+/// Parses the `controller:` mapping for a robot with n joints. Angles and gains are converted
+/// from `units` to SI here, once. @throws InputError naming the file, the key path (e.g.
+/// "controller.joints[0].kp.breakpoints") and what was expected: an unknown type or key, a list
+/// with the wrong number of joints, negative gains, unsorted breakpoints, ...
+ControllerSpec ParseControllerSpec(const models::YamlField& section, AngleUnits units, int n);
+
+/// The controller a spec describes, for `robot` (the nominal model; ĝ uses
+/// ChangedModel(robot, spec.gravity_model)). @throws std::invalid_argument when the spec was
+/// not made for a robot with robot.dof() joints.
+std::unique_ptr<Controller> MakeController(const ControllerSpec& spec,
+                                           const models::RobotModel<double>& robot);
+
+}  // namespace robocert::controllers

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The basic fuzzy logic tuner (FLT) of Meza et al., Section V: one input |x|, trapezoidal
+/// Small/Medium/Big sets, singleton outputs, rules S→k3, M→k2, B→k1, centre of area (18).
+
+#include <array>
+#include <string>
+
+namespace robocert::controllers {
+
+/// The parameters of one tuner, in SI (the breakpoints in the unit of x, the outputs in the
+/// unit of the gain, e.g. rad and N·m/rad).
+struct FuzzyTunerParameters {
+  /// p1 ≤ p2 ≤ p3 ≤ p4 of Meza et al., Fig. 1. μ^S = 1 on [0, p1] and falls to 0 at p2; μ^M
+  /// rises from p1 to p2, is 1 on [p2, p3] and falls to 0 at p4; μ^B rises from p3 to 1 at p4.
+  /// (The paper prints six numbers {0, p1, …, p4, max}; the ends bound the universe, NOTES 5.)
+  std::array<double, 4> p{};
+  /// k1 ≤ k2 ≤ k3 of Meza et al., Fig. 2: the singleton outputs of the B, M and S rules.
+  std::array<double, 3> k{};
+};
+
+/// Empty when valid; otherwise a message naming `prefix`, e.g.
+/// "controller.joints[0].kp.breakpoints = [2, 1, 10, 30]: must satisfy 0 <= p1 <= p2 <= p3 <= p4".
+std::string Validate(const FuzzyTunerParameters& parameters, const std::string& prefix);
+
+/// The static map H: |x| ↦ y of Meza et al., Section V.
+class FuzzyTuner {
+ public:
+  /// @throws std::invalid_argument when Validate(parameters, "fuzzy_tuner") is not empty.
+  explicit FuzzyTuner(const FuzzyTunerParameters& parameters);
+
+  /// The memberships (μ^B, μ^M, μ^S) at |x| (the vector μ of (18)); they sum to 1.
+  std::array<double, 3> Memberships(double abs_x) const;
+  /// y = kᵀ μ(|x|; p) / ‖μ(|x|; p)‖₁, eq. (18). Takes |x| itself; a negative argument is
+  /// treated as its absolute value. Continuous when p1 < p2 and p3 < p4; always in [k1, k3].
+  double Gain(double abs_x) const;
+
+  const FuzzyTunerParameters& parameters() const { return parameters_; }
+
+ private:
+  FuzzyTunerParameters parameters_;
+};
+
+}  // namespace robocert::controllers

@@ -1,0 +1,39 @@
+#include "controllers/pd_gravity.h"
+
+#include <stdexcept>
+
+#include "controllers/gain_checks.h"
+#include "models/gravity.h"
+
+namespace robocert::controllers {
+
+std::string Validate(const PdParameters& parameters, int n, const std::string& prefix) {
+  if (std::string m = CheckGains(parameters.Kp, n, prefix + ".kp", true); !m.empty()) return m;
+  return CheckGains(parameters.Kv, n, prefix + ".kv", true);
+}
+
+PdGravity::PdGravity(PdParameters parameters,
+                     std::optional<models::RobotModel<double>> gravity_model, int n)
+    : parameters_(std::move(parameters)), gravity_model_(std::move(gravity_model)) {
+  if (const std::string m = Validate(parameters_, n, "pd"); !m.empty()) {
+    throw std::invalid_argument(m);
+  }
+  if (gravity_model_ && gravity_model_->dof() != n) {
+    throw std::invalid_argument("pd-gravity: the gravity model has " +
+                                std::to_string(gravity_model_->dof()) + " joints, the gains " +
+                                std::to_string(n));
+  }
+}
+
+Eigen::VectorXd PdGravity::Torque(const ControllerInput& input) const {
+  Eigen::VectorXd tau =
+      PdTorque<double>(parameters_.Kp, parameters_.Kv, PositionError(input), input.qd);
+  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+  return tau;
+}
+
+double PdGravity::Potential(const Eigen::VectorXd& q_tilde) const {
+  return 0.5 * q_tilde.dot(parameters_.Kp.cwiseProduct(q_tilde));
+}
+
+}  // namespace robocert::controllers

@@ -1,0 +1,41 @@
+#include "controllers/pid.h"
+
+#include <stdexcept>
+
+#include "controllers/gain_checks.h"
+#include "models/gravity.h"
+
+namespace robocert::controllers {
+
+std::string ToString(PidForm form) {
+  return form == PidForm::kErrorDerivative ? "error-derivative" : "velocity-damping";
+}
+
+std::string Validate(const PidParameters& parameters, int n, const std::string& prefix) {
+  if (std::string m = CheckGains(parameters.Kp, n, prefix + ".kp", true); !m.empty()) return m;
+  if (std::string m = CheckGains(parameters.Ki, n, prefix + ".ki", false); !m.empty()) return m;
+  return CheckGains(parameters.Kd, n, prefix + ".kd", false);
+}
+
+Pid::Pid(PidParameters parameters, std::optional<models::RobotModel<double>> gravity_model, int n)
+    : parameters_(std::move(parameters)), gravity_model_(std::move(gravity_model)) {
+  if (const std::string m = Validate(parameters_, n, "pid"); !m.empty()) {
+    throw std::invalid_argument(m);
+  }
+  if (gravity_model_ && gravity_model_->dof() != n) {
+    throw std::invalid_argument("pid: the gravity model has the wrong number of joints");
+  }
+}
+
+Eigen::VectorXd Pid::Torque(const ControllerInput& input) const {
+  Eigen::VectorXd tau =
+      PidTorque<double>(parameters_, PositionError(input), input.qd, input.qd_d, input.z);
+  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+  return tau;
+}
+
+Eigen::VectorXd Pid::StateDerivative(const ControllerInput& input) const {
+  return PositionError(input);
+}
+
+}  // namespace robocert::controllers

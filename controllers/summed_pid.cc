@@ -1,0 +1,56 @@
+#include "controllers/summed_pid.h"
+
+#include <stdexcept>
+
+#include "models/gravity.h"
+
+namespace robocert::controllers {
+
+std::string ToString(LiYuGravitySign sign) {
+  return sign == LiYuGravitySign::kCompensate ? "compensate" : "literal";
+}
+
+std::string Validate(const SummedPidParameters& parameters, int n, const std::string& prefix) {
+  if (parameters.terms.empty()) return prefix + ".terms: is empty, must list at least one PID";
+  for (std::size_t j = 0; j < parameters.terms.size(); ++j) {
+    const std::string name = prefix + ".terms[" + std::to_string(j) + "]";
+    if (std::string m = Validate(parameters.terms[j], n, name); !m.empty()) return m;
+  }
+  return "";
+}
+
+SummedPid::SummedPid(SummedPidParameters parameters,
+                     std::optional<models::RobotModel<double>> gravity_model, int n)
+    : parameters_(std::move(parameters)), gravity_model_(std::move(gravity_model)), n_(n) {
+  if (const std::string m = Validate(parameters_, n, "summed-pid"); !m.empty()) {
+    throw std::invalid_argument(m);
+  }
+  total_.form = PidForm::kErrorDerivative;
+  total_.Kp = total_.Ki = total_.Kd = Eigen::VectorXd::Zero(n);
+  for (const PidParameters& term : parameters_.terms) {
+    total_.Kp += term.Kp;
+    total_.Ki += term.Ki;
+    total_.Kd += term.Kd;
+  }
+}
+
+Eigen::VectorXd SummedPid::Torque(const ControllerInput& input) const {
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n_);
+  const Eigen::VectorXd e = PositionError(input);
+  for (const PidParameters& term : parameters_.terms) {
+    PidParameters li_yu = term;
+    li_yu.form = PidForm::kErrorDerivative;
+    u += PidTorque<double>(li_yu, e, input.qd, input.qd_d, input.z);
+  }
+  if (gravity_model_) {
+    const Eigen::VectorXd g_hat = models::Gravity(*gravity_model_, input.q);
+    u += parameters_.gravity_sign == LiYuGravitySign::kCompensate ? g_hat : Eigen::VectorXd(-g_hat);
+  }
+  return u;
+}
+
+Eigen::VectorXd SummedPid::StateDerivative(const ControllerInput& input) const {
+  return PositionError(input);
+}
+
+}  // namespace robocert::controllers

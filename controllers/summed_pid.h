@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// The Li–Yu composition (Section II.A, Step 6): U = PD₀ + PID₁ + PID₂ + … with gravity
+/// compensation from an estimated model ĝ. Each term is a linear PID of Li–Yu eq. (2),
+/// u = Kp e + Ki ∫e + Kd ė, e = q_d − q; being linear, the sum is the PID of the summed gains.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "controllers/pid.h"
+#include "models/robot_model.h"
+
+namespace robocert::controllers {
+
+/// How the gravity estimate enters (Li–Yu print U = PD₀ + PID₁ + PID₂ − ĝ(q)).
+enum class LiYuGravitySign {
+  /// Sound reading (default): + ĝ(q). With their eq. (1), M q̈ + C q̇ + g = u, and g = ĝ + g̃,
+  /// this leaves M q̈ + C q̇ + g̃ = Σ PID_j, the closed loop of their eq. (5): ĝ compensates.
+  kCompensate,
+  /// Literal reading: − ĝ(q), which with eq. (1) doubles gravity instead of cancelling it.
+  kLiteral,
+};
+
+/// "compensate" or "literal".
+std::string ToString(LiYuGravitySign sign);
+
+/// The terms of the sum, in SI. Each term's form is Li–Yu's error-derivative form (2).
+struct SummedPidParameters {
+  std::vector<PidParameters> terms;  ///< PD₀ (Ki = 0), PID₁, PID₂, …; at least one
+  LiYuGravitySign gravity_sign{LiYuGravitySign::kCompensate};
+};
+
+/// Empty when valid; else names `prefix`.terms[j].kp etc.
+std::string Validate(const SummedPidParameters& parameters, int n, const std::string& prefix);
+
+/// U = Σ_j (Kp_j e + Ki_j ∫e + Kd_j ė) ± ĝ(q), state z = ∫e dt.
+class SummedPid final : public Controller {
+ public:
+  /// @param gravity_model ĝ's model; std::nullopt: no gravity term.
+  /// @throws std::invalid_argument on invalid parameters.
+  SummedPid(SummedPidParameters parameters, std::optional<models::RobotModel<double>> gravity_model,
+            int n);
+
+  std::string Name() const override { return "summed-pid"; }
+  int dof() const override { return n_; }
+  int state_size() const override { return n_; }
+  Eigen::VectorXd Torque(const ControllerInput& input) const override;
+  Eigen::VectorXd StateDerivative(const ControllerInput& input) const override;
+
+  /// The single PID with the summed gains Σ Kp_j, Σ Ki_j, Σ Kd_j.
+  const PidParameters& total() const { return total_; }
+
+ private:
+  SummedPidParameters parameters_;
+  std::optional<models::RobotModel<double>> gravity_model_;
+  int n_;
+  PidParameters total_;
+};
+
+}  // namespace robocert::controllers
