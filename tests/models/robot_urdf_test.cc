@@ -354,6 +354,9 @@ struct BadFile {
   const char* field;  ///< the field the message must name
 };
 
+/// Names the case by its file in test listings.
+void PrintTo(const BadFile& bad, std::ostream* out) { *out << bad.file; }
+
 class BadRobotUrdf : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadRobotUrdf, ThrowsInputErrorNamingFileAndField) {

@@ -358,6 +358,9 @@ struct BadFile {
   const char* field;  ///< the field path the message must name
 };
 
+/// Names the case by its file in test listings.
+void PrintTo(const BadFile& bad, std::ostream* out) { *out << bad.file; }
+
 class BadRobotYaml : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadRobotYaml, ThrowsInputErrorNamingFileAndField) {
