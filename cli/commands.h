@@ -18,5 +18,9 @@ enum ExitCode : int {
 
 void AddModelCommand(CLI::App& app, int* exit_code);
 void AddDynamicsCommand(CLI::App& app, int* exit_code);
+/// `robocert bounds ROBOT`: enclosures of the joint-space constants (issue 3); exit 3 when the
+/// time limit stopped a search before its gap target.
+void AddBoundsCommand(CLI::App& app, int* exit_code);
+void AddSimulateCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

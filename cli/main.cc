@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   int exit_code = kOk;
   AddModelCommand(app, &exit_code);
   AddDynamicsCommand(app, &exit_code);
+  AddBoundsCommand(app, &exit_code);
+  AddSimulateCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

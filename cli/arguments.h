@@ -1,0 +1,21 @@
+#pragma once
+/// @file
+/// Parsing of command-line values shared by the subcommands.
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace robocert::cli {
+
+/// Parses "a,b,c" into a vector of finite numbers. Throws InputError naming `option` (e.g.
+/// "--q") and the element when a token is not a finite number, or when `expected_size` ≥ 0 and
+/// the count differs.
+Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& option,
+                                int expected_size = -1);
+
+/// The factor that converts an angle given in `units` ("rad" or "deg") to radians. Throws
+/// InputError naming `option` otherwise.
+double AngleUnitToRadians(const std::string& units, const std::string& option);
+
+}  // namespace robocert::cli
