@@ -19,7 +19,9 @@ class YamlField {
   /// Parses `text`; a syntax error becomes an InputError with yaml-cpp's line and column.
   static YamlField Parse(const std::string& text, const std::string& source);
 
+  /// The field path from the root, e.g. "joints[1].link.mass"; empty for the root.
   const std::string& path() const { return path_; }
+  /// The file or other source the document came from, as errors name it.
   const std::string& source() const { return source_; }
 
   /// Requires a mapping whose keys are all in `allowed` (and none repeated); else throws naming
@@ -29,6 +31,7 @@ class YamlField {
   YamlField Required(const std::string& key) const;
   /// The value under `key`, or nothing when the key is absent.
   std::optional<YamlField> Optional(const std::string& key) const;
+  /// True when `key` is present.
   bool Has(const std::string& key) const { return Optional(key).has_value(); }
 
   /// Requires a sequence of at least `min_size` elements, named "path[i]".
