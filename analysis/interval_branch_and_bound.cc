@@ -1,0 +1,307 @@
+#include "analysis/interval_branch_and_bound.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+namespace robocert::analysis {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Node {
+  Box box;
+  std::vector<char> active;
+  std::vector<double> upper;
+  int split_joint{-1};
+  double priority{0.0};
+};
+
+struct ByPriority {
+  bool operator()(const Node& a, const Node& b) const { return a.priority < b.priority; }
+};
+
+class Search {
+ public:
+  Search(const BoxObjectives& objectives, const Box& domain, const std::vector<bool>& periodic,
+         const BranchAndBoundOptions& options)
+      : objectives_(objectives),
+        domain_(domain),
+        periodic_(periodic),
+        options_(options),
+        K_(objectives.count()),
+        n_(static_cast<int>(domain.lower.size())) {}
+
+  BranchAndBoundResult Run(const std::vector<double>& initial_lower,
+                           const std::vector<Eigen::VectorXd>& initial_witness) {
+    const auto start = std::chrono::steady_clock::now();
+    result_.lower.assign(K_, -kInf);
+    result_.witness.assign(K_, Eigen::VectorXd());
+    for (int k = 0; k < K_ && k < static_cast<int>(initial_lower.size()); ++k) {
+      result_.lower[k] = initial_lower[k];
+      if (k < static_cast<int>(initial_witness.size())) result_.witness[k] = initial_witness[k];
+    }
+    dropped_upper_.assign(K_, -kInf);
+    result_.collapsed.assign(n_, false);
+
+    Box root = domain_;
+    const std::vector<bool> irrelevant = objectives_.StructurallyIrrelevant();
+    for (int j = 0; j < n_; ++j)
+      if (j < static_cast<int>(irrelevant.size()) && irrelevant[j]) Collapse(&root, j);
+    std::vector<char> all(K_, 1);
+    std::vector<ObjectiveBound> bounds;
+    Evaluate(root, all, &bounds);
+    // A joint whose derivative enclosure over the whole domain is exactly 0 for every objective
+    // does not matter (mean-value theorem): fix it, which also removes its dependency effects.
+    bool changed = false;
+    for (int j = 0; j < n_; ++j) {
+      if (result_.collapsed[j]) continue;
+      bool matters = false;
+      for (int k = 0; k < K_; ++k) matters = matters || bounds[k].sensitivity[j] != 0.0;
+      if (!matters) {
+        Collapse(&root, j);
+        changed = true;
+      }
+    }
+    if (changed) Evaluate(root, all, &bounds);
+    std::vector<double> no_parent(K_, kInf);
+    Consider(root, all, bounds, no_parent);
+
+    auto last_report = start;
+    while (!heap_.empty()) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - start).count() > options_.time_limit) {
+        result_.time_limit_hit = true;
+        break;
+      }
+      if (options_.progress &&
+          std::chrono::duration<double>(now - last_report).count() > options_.progress_interval) {
+        options_.progress(static_cast<long>(heap_.size()), heap_.top().priority);
+        last_report = now;
+      }
+      Node node = heap_.top();
+      heap_.pop();
+      Process(std::move(node));
+    }
+
+    result_.upper.assign(K_, -kInf);
+    result_.reached_gap.assign(K_, true);
+    for (int k = 0; k < K_; ++k) result_.upper[k] = std::max(result_.lower[k], dropped_upper_[k]);
+    while (!heap_.empty()) {
+      const Node& node = heap_.top();
+      for (int k = 0; k < K_; ++k)
+        if (node.active[k]) result_.upper[k] = std::max(result_.upper[k], node.upper[k]);
+      heap_.pop();
+    }
+    for (int k = 0; k < K_; ++k) result_.reached_gap[k] = Settled(k, result_.upper[k]);
+    result_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result_;
+  }
+
+ private:
+  void Collapse(Box* box, int j) {
+    const double lo = box->lower[j], hi = box->upper[j];
+    const double point = (lo <= 0.0 && 0.0 <= hi) ? 0.0 : lo;  // sin(0), cos(0) are exact
+    box->lower[j] = point;
+    box->upper[j] = point;
+    result_.collapsed[j] = true;
+  }
+
+  void Evaluate(const Box& box, const std::vector<char>& active,
+                std::vector<ObjectiveBound>* bounds) {
+    bounds->assign(K_, ObjectiveBound{});
+    objectives_.Bound(box, active, bounds);
+    ++result_.boxes;
+    const Eigen::VectorXd centre = Centre(box);
+    objectives_.Attained(centre, &attained_);
+    for (int k = 0; k < K_; ++k) {
+      if (attained_[k] > result_.lower[k]) {
+        result_.lower[k] = attained_[k];
+        result_.witness[k] = centre;
+      }
+    }
+  }
+
+  static Eigen::VectorXd Centre(const Box& box) {
+    Eigen::VectorXd c(box.lower.size());
+    for (int j = 0; j < c.size(); ++j) {
+      c[j] = box.lower[j] + 0.5 * (box.upper[j] - box.lower[j]);
+      c[j] = std::clamp(c[j], box.lower[j], box.upper[j]);
+    }
+    return c;
+  }
+
+  double Tolerance(int k) const {
+    const double lower = result_.lower[k];
+    if (!std::isfinite(lower)) return 0.0;
+    return std::max(options_.rel_gap * std::abs(lower), options_.abs_gap);
+  }
+
+  bool Settled(int k, double upper) const {
+    return std::isfinite(result_.lower[k]) && upper <= result_.lower[k] + Tolerance(k);
+  }
+
+  double Excess(int k, double upper) const {
+    const double scale = std::max(std::abs(result_.lower[k]), options_.abs_gap);
+    if (!std::isfinite(result_.lower[k])) return kInf;
+    return (upper - result_.lower[k]) / scale;
+  }
+
+  /// Applies the settle and monotonicity rules to a freshly evaluated box and queues what is left.
+  void Consider(const Box& box, std::vector<char> active, const std::vector<ObjectiveBound>& bounds,
+                const std::vector<double>& parent_upper) {
+    Node node;
+    node.upper.assign(K_, -kInf);
+    // Objectives monotone towards a face on the domain's boundary: face (joint, side) → objectives.
+    std::vector<std::vector<int>> faces(2 * n_);
+    for (int k = 0; k < K_; ++k) {
+      if (!active[k]) continue;
+      const double ub = std::min(bounds[k].upper, parent_upper[k]);
+      node.upper[k] = ub;
+      if (Settled(k, ub)) {
+        dropped_upper_[k] = std::max(dropped_upper_[k], ub);
+        active[k] = 0;
+        continue;
+      }
+      for (int j = 0; j < n_; ++j) {
+        const int m = bounds[k].monotone.size() == n_ ? bounds[k].monotone[j] : 0;
+        if (m == 0 || !(box.upper[j] > box.lower[j])) continue;
+        active[k] = 0;  // the maximum over this box lies on its face in direction m
+        if (periodic_[j]) break;  // … and a periodic neighbour holds it
+        const bool on_boundary =
+            m > 0 ? box.upper[j] >= domain_.upper[j] : box.lower[j] <= domain_.lower[j];
+        if (on_boundary) faces[2 * j + (m > 0 ? 1 : 0)].push_back(k);
+        break;  // otherwise the neighbour sharing that face holds it
+      }
+    }
+    for (int f = 0; f < 2 * n_; ++f) {
+      if (faces[f].empty()) continue;
+      const int j = f / 2;
+      Box face = box;
+      if (f % 2 == 1) {
+        face.lower[j] = box.upper[j];
+      } else {
+        face.upper[j] = box.lower[j];
+      }
+      std::vector<char> face_active(K_, 0);
+      for (int k : faces[f]) face_active[k] = 1;
+      std::vector<ObjectiveBound> face_bounds;
+      Evaluate(face, face_active, &face_bounds);
+      Consider(face, face_active, face_bounds, node.upper);
+    }
+    bool any = false;
+    for (int k = 0; k < K_; ++k) any = any || active[k];
+    if (!any) return;
+    node.box = box;
+    node.active = std::move(active);
+    node.split_joint = ChooseSplit(node, bounds);
+    node.priority = -kInf;
+    for (int k = 0; k < K_; ++k)
+      if (node.active[k]) node.priority = std::max(node.priority, Excess(k, node.upper[k]));
+    heap_.push(std::move(node));
+  }
+
+  bool Splittable(const Box& box, int j) const {
+    return !result_.collapsed[j] && box.upper[j] - box.lower[j] > options_.min_width;
+  }
+
+  int ChooseSplit(const Node& node, const std::vector<ObjectiveBound>& bounds) const {
+    int worst = -1;
+    double worst_excess = -kInf;
+    for (int k = 0; k < K_; ++k) {
+      if (node.active[k] && Excess(k, node.upper[k]) > worst_excess) {
+        worst = k;
+        worst_excess = Excess(k, node.upper[k]);
+      }
+    }
+    auto best_by = [&](auto score) {
+      int best = -1;
+      double best_score = 0.0;
+      for (int j = 0; j < n_; ++j) {
+        if (!Splittable(node.box, j)) continue;
+        const double s = score(j);
+        if (s > best_score) {
+          best = j;
+          best_score = s;
+        }
+      }
+      return best;
+    };
+    auto width = [&](int j) { return node.box.upper[j] - node.box.lower[j]; };
+    int j = best_by([&](int jj) { return bounds[worst].sensitivity[jj] * width(jj); });
+    if (j >= 0) return j;
+    j = best_by([&](int jj) {
+      double s = 0.0;
+      for (int k = 0; k < K_; ++k)
+        if (node.active[k]) s += bounds[k].sensitivity[jj] * width(jj);
+      return s;
+    });
+    if (j >= 0) return j;
+    return best_by(width);
+  }
+
+  void Process(Node node) {
+    for (int k = 0; k < K_; ++k) {
+      if (node.active[k] && Settled(k, node.upper[k])) {
+        dropped_upper_[k] = std::max(dropped_upper_[k], node.upper[k]);
+        node.active[k] = 0;
+      }
+    }
+    bool any = false;
+    for (int k = 0; k < K_; ++k) any = any || node.active[k];
+    if (!any) return;
+    const int j = node.split_joint;
+    const double lo = j >= 0 ? node.box.lower[j] : 0.0;
+    const double hi = j >= 0 ? node.box.upper[j] : 0.0;
+    const double mid = lo + 0.5 * (hi - lo);
+    if (j < 0 || !(lo < mid && mid < hi)) {
+      // Cannot be refined further: its bounds stand as they are.
+      for (int k = 0; k < K_; ++k)
+        if (node.active[k]) dropped_upper_[k] = std::max(dropped_upper_[k], node.upper[k]);
+      return;
+    }
+    for (int side = 0; side < 2; ++side) {
+      Box child = node.box;
+      if (side == 0) {
+        child.upper[j] = mid;
+      } else {
+        child.lower[j] = mid;
+      }
+      std::vector<ObjectiveBound> bounds;
+      Evaluate(child, node.active, &bounds);
+      Consider(child, node.active, bounds, node.upper);
+    }
+  }
+
+  const BoxObjectives& objectives_;
+  const Box& domain_;
+  const std::vector<bool>& periodic_;
+  const BranchAndBoundOptions& options_;
+  const int K_;
+  const int n_;
+  BranchAndBoundResult result_;
+  std::vector<double> dropped_upper_;
+  std::vector<double> attained_;
+  std::priority_queue<Node, std::vector<Node>, ByPriority> heap_;
+};
+
+}  // namespace
+
+BranchAndBoundResult MaximizeOverBox(const BoxObjectives& objectives, const Box& domain,
+                                     const std::vector<bool>& periodic,
+                                     const std::vector<double>& initial_lower,
+                                     const std::vector<Eigen::VectorXd>& initial_witness,
+                                     const BranchAndBoundOptions& options) {
+  const int n = static_cast<int>(domain.lower.size());
+  if (domain.upper.size() != n || static_cast<int>(periodic.size()) != n)
+    throw std::logic_error("MaximizeOverBox: domain and periodic flags differ in size");
+  Search search(objectives, domain, periodic, options);
+  return search.Run(initial_lower, initial_witness);
+}
+
+}  // namespace robocert::analysis

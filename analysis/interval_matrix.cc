@@ -1,0 +1,152 @@
+#include "analysis/interval_matrix.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace robocert::analysis {
+
+namespace {
+
+/// Largest row sum of the radius matrix of A about `centre`, rounded up: ≥ ρ(A_r) ≥ ‖A − centre‖₂.
+double RadiusNorm(const MatrixX<Interval>& A, const Eigen::MatrixXd& centre) {
+  const int n = static_cast<int>(A.rows());
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double row = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const Interval& a = (i >= j) ? A(i, j) : A(j, i);
+      const double r = std::max(a.upper() - centre(i, j), centre(i, j) - a.lower());  // rounded up
+      row += std::max(r, 0.0);
+    }
+    worst = std::max(worst, row);
+  }
+  return worst;
+}
+
+/// λ_min(C) > sigma, verified: C − σI is certainly positive definite.
+bool VerifiedAbove(const Eigen::MatrixXd& C, double sigma) {
+  const int n = static_cast<int>(C.rows());
+  MatrixX<Interval> S(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) S(i, j) = (i == j) ? Interval(C(i, i)) - Interval(sigma) : Interval(C(i, j));
+  return CertainlyPositiveDefinite(S);
+}
+
+/// A verified lower bound on λ_min of the point symmetric matrix C (−∞ never: Gershgorin).
+double VerifiedLambdaMin(const Eigen::MatrixXd& C) {
+  const int n = static_cast<int>(C.rows());
+  const Eigen::MatrixXd Cs = 0.5 * (C + C.transpose());
+  const double estimate = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Cs, Eigen::EigenvaluesOnly)
+                              .eigenvalues()
+                              .minCoeff();
+  const double scale = std::max(C.cwiseAbs().maxCoeff(), 1e-300);
+  double margin = 1e-14 * scale * n;
+  for (int attempt = 0; attempt < 4; ++attempt, margin *= 1000.0) {
+    const double sigma = -(-estimate + margin);  // estimate − margin, rounded down
+    if (std::isfinite(sigma) && VerifiedAbove(C, sigma)) return sigma;
+  }
+  // Gershgorin: λ_min ≥ min_i (c_ii − Σ_{j≠i} |c_ij|), rounded down.
+  double bound = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    double off = 0.0;
+    for (int j = 0; j < n; ++j)
+      if (j != i) off += std::abs(C(i, j));
+    bound = std::min(bound, -(off - C(i, i)));
+  }
+  return bound;
+}
+
+Eigen::MatrixXd Symmetrised(const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd S = A;
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < i; ++j) S(j, i) = S(i, j);
+  return S;
+}
+
+/// Rayleigh quotient vᵀAv / vᵀv as an interval, for the point matrix A and vector v.
+Interval Rayleigh(const MatrixX<Interval>& A, const Eigen::VectorXd& v) {
+  const int n = static_cast<int>(A.rows());
+  Interval num(0.0), den(0.0);
+  for (int i = 0; i < n; ++i) {
+    den += Interval(v[i]) * v[i];
+    for (int j = 0; j < n; ++j) num += Interval(v[i]) * ((i >= j) ? A(i, j) : A(j, i)) * v[j];
+  }
+  return num / den;
+}
+
+}  // namespace
+
+double Mignitude(const Interval& x) {
+  if (x.lower() > 0.0) return x.lower();
+  if (x.upper() < 0.0) return -x.upper();
+  return 0.0;
+}
+
+double Magnitude(const Interval& x) { return std::max(-x.lower(), x.upper()); }
+
+Eigen::MatrixXd Midpoint(const MatrixX<Interval>& A) {
+  Eigen::MatrixXd C(A.rows(), A.cols());
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < A.cols(); ++j) C(i, j) = boost::numeric::median(A(i, j));
+  return C;
+}
+
+bool CertainlyPositiveDefinite(const MatrixX<Interval>& A) {
+  const int n = static_cast<int>(A.rows());
+  MatrixX<Interval> L(n, n);
+  VectorX<Interval> D(n);
+  for (int j = 0; j < n; ++j) {
+    Interval d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
+    if (!(d.lower() > 0.0)) return false;
+    D[j] = d;
+    for (int i = j + 1; i < n; ++i) {
+      Interval s = A(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * D[k];
+      L(i, j) = s / d;
+    }
+  }
+  return true;
+}
+
+double LambdaMinLowerBound(const MatrixX<Interval>& A) {
+  const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
+  const double radius = RadiusNorm(A, C);
+  return -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
+}
+
+double LambdaMaxUpperBound(const MatrixX<Interval>& A) {
+  const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
+  const double radius = RadiusNorm(A, C);
+  return -VerifiedLambdaMin(-C) + radius;  // λ_max(C) = −λ_min(−C), plus ρ, rounded up
+}
+
+double SymmetricNormUpperBound(const MatrixX<Interval>& A) {
+  return std::max(LambdaMaxUpperBound(A), -LambdaMinLowerBound(A));
+}
+
+double SymmetricNormLowerBound(const MatrixX<Interval>& A) {
+  const Eigen::MatrixXd S = Symmetrised(Midpoint(A));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  const int n = static_cast<int>(A.rows());
+  int best = 0;
+  for (int k = 0; k < n; ++k)
+    if (std::abs(eig.eigenvalues()[k]) > std::abs(eig.eigenvalues()[best])) best = k;
+  return Mignitude(Rayleigh(A, eig.eigenvectors().col(best)));
+}
+
+double LambdaMinAttained(const MatrixX<Interval>& A) {
+  const Eigen::MatrixXd S = Symmetrised(Midpoint(A));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  return Rayleigh(A, eig.eigenvectors().col(0)).upper();
+}
+
+double LambdaMaxAttained(const MatrixX<Interval>& A) {
+  const Eigen::MatrixXd S = Symmetrised(Midpoint(A));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  return Rayleigh(A, eig.eigenvectors().col(S.rows() - 1)).lower();
+}
+
+}  // namespace robocert::analysis

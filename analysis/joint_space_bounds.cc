@@ -1,0 +1,408 @@
+#include "analysis/joint_space_bounds.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "analysis/bound_objectives.h"
+#include "analysis/extremum_programs.h"
+#include "analysis/interval_branch_and_bound.h"
+#include "analysis/ipopt_extremum.h"
+#include "analysis/low_discrepancy.h"
+#include "models/input_error.h"
+
+namespace robocert::analysis {
+
+using models::JointBox;
+using models::RobotModel;
+
+namespace {
+
+constexpr int kMaxJoints = 8;
+constexpr int kMaxCornerJoints = 7;  // 2⁷ = 128 corners at most
+
+std::string Number(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// One branch-and-bound search and the Ipopt programs that seed it.
+struct Family {
+  std::string name;
+  std::unique_ptr<BoxObjectives> objectives;
+  std::vector<std::vector<ProgramSpec>> programs;  ///< per objective
+  std::vector<std::string> status;                 ///< per objective: Ipopt's outcome
+  std::vector<double> initial_lower;
+  std::vector<Eigen::VectorXd> initial_witness;
+  std::vector<Eigen::VectorXd> ipopt_points;  ///< every Ipopt result (q then v)
+  double ipopt_seconds{0.0};
+  BranchAndBoundResult result;
+};
+
+/// Candidate starting points: box corners (n ≤ 7) and Halton points; for programs with a unit
+/// vector, v comes from the Halton dimensions after q.
+std::vector<Eigen::VectorXd> Candidates(const Box& box, int count) {
+  const int n = static_cast<int>(box.lower.size());
+  std::vector<Eigen::VectorXd> out;
+  auto unit = [&](int index) {
+    const Eigen::VectorXd h = HaltonPoint(index, 2 * n);
+    Eigen::VectorXd v = 2.0 * h.tail(n).array() - 1.0;
+    if (v.norm() == 0.0) v = Eigen::VectorXd::Ones(n);
+    return Eigen::VectorXd(v.normalized());
+  };
+  int index = 1;
+  if (n <= kMaxCornerJoints) {
+    for (const Eigen::VectorXd& corner : BoxCorners(box.lower, box.upper)) {
+      Eigen::VectorXd x(2 * n);
+      x << corner, unit(index++);
+      out.push_back(x);
+    }
+  }
+  for (int p = 0; p < count; ++p, ++index) {
+    const Eigen::VectorXd h = HaltonPoint(index, 2 * n);
+    Eigen::VectorXd x(2 * n);
+    x.head(n) = box.lower.array() + h.head(n).array() * (box.upper - box.lower).array();
+    x.tail(n) = unit(index);
+    out.push_back(x);
+  }
+  return out;
+}
+
+/// Runs Ipopt for every program of the family from the best screened candidates.
+void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptions& options,
+              const std::vector<Eigen::VectorXd>& candidates, ExtremumSolver& solver,
+              Family* family) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = robot.dof();
+  family->status.assign(family->programs.size(), "");
+  for (size_t k = 0; k < family->programs.size(); ++k) {
+    int runs = 0, succeeded = 0;
+    std::string failures;
+    // Rank the candidates for every program (both signs of |f|) first.
+    std::vector<SmoothProgram> programs;
+    std::vector<std::vector<std::pair<double, int>>> rankings;
+    double best_screened = -std::numeric_limits<double>::infinity();
+    for (const ProgramSpec& spec : family->programs[k]) {
+      programs.push_back(MakeProgram(robot, box, spec));
+      const int m = static_cast<int>(programs.back().lower.size());
+      std::vector<std::pair<double, int>> ranked;
+      for (int c = 0; c < static_cast<int>(candidates.size()); ++c) {
+        const double value = programs.back().objective(candidates[c].head(m), nullptr);
+        if (std::isfinite(value)) ranked.emplace_back(-value, c);
+      }
+      std::sort(ranked.begin(), ranked.end());
+      if (!ranked.empty()) best_screened = std::max(best_screened, -ranked[0].first);
+      rankings.push_back(std::move(ranked));
+    }
+    for (size_t p = 0; p < programs.size(); ++p) {
+      const SmoothProgram& program = programs[p];
+      const std::vector<std::pair<double, int>>& ranked = rankings[p];
+      const int m = static_cast<int>(program.lower.size());
+      // A sign of |f| whose best screened value is below half the other's is not the maximum
+      // of |f| unless the screening was badly misled; skip its local solves (the attained
+      // side only gets looser, never unsound: the branch-and-bound decides the upper side).
+      if (programs.size() > 1 && !ranked.empty() && best_screened > 0.0 &&
+          -ranked[0].first < 0.5 * best_screened)
+        continue;
+      std::vector<Eigen::VectorXd> starts;
+      for (int s = 0; s < options.starts && s < static_cast<int>(ranked.size()); ++s)
+        starts.push_back(candidates[ranked[s].second].head(m));
+      const ExtremumResult result = solver.Maximize(program, starts);
+      runs += result.runs;
+      succeeded += result.succeeded;
+      if (result.succeeded < result.runs) failures += " [" + result.status + "]";
+      if (result.x.size() == m) {
+        Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
+        point.head(m) = result.x;
+        family->ipopt_points.push_back(point);
+      }
+    }
+    family->status[k] = "Ipopt: " + std::to_string(succeeded) + "/" + std::to_string(runs) +
+                        " runs succeeded" + failures;
+  }
+  family->ipopt_seconds = Seconds(start);
+}
+
+/// Sound attained values at every Ipopt point seed the search. @pre inside UpwardRounding.
+void SeedFromIpopt(Family* family, int n) {
+  const int K = family->objectives->count();
+  family->initial_lower.assign(K, -std::numeric_limits<double>::infinity());
+  family->initial_witness.assign(K, Eigen::VectorXd());
+  std::vector<double> attained;
+  for (const Eigen::VectorXd& point : family->ipopt_points) {
+    const Eigen::VectorXd q = point.head(n);
+    family->objectives->Attained(q, &attained);
+    for (int k = 0; k < K; ++k) {
+      if (attained[k] > family->initial_lower[k]) {
+        family->initial_lower[k] = attained[k];
+        family->initial_witness[k] = q;
+      }
+    }
+  }
+}
+
+Enclosure FromSearch(const Family& family, int k, const std::string& method, bool negate) {
+  const BranchAndBoundResult& r = family.result;
+  Enclosure e;
+  if (negate) {
+    e.extreme = Extreme::kMinimum;
+    e.lower = -r.upper[k];
+    e.upper = -r.lower[k];
+  } else {
+    e.lower = r.lower[k];
+    e.upper = r.upper[k];
+  }
+  e.witness = r.witness[k];
+  e.method = method;
+  e.status = family.status[k];
+  e.gap = RelativeGap(e.lower, e.upper);
+  e.reached_gap = r.reached_gap[k];
+  e.boxes = r.boxes;
+  e.seconds = family.ipopt_seconds + r.seconds;
+  return e;
+}
+
+std::string Starts(const BoundsOptions& options, bool signs) {
+  return "ipopt multistart (" + std::to_string(options.starts) + " starts" +
+         (signs ? " per sign" : "") + " from " + std::to_string(options.screening_points) +
+         " screened Halton points and the box corners, exact Jet gradients)";
+}
+
+std::string Collapsed(const BranchAndBoundResult& r) {
+  std::string out;
+  for (size_t j = 0; j < r.collapsed.size(); ++j)
+    if (r.collapsed[j]) out += (out.empty() ? "" : ", ") + std::string("q") + std::to_string(j + 1);
+  return out.empty() ? "" : "; joints that provably do not matter, not split: " + out;
+}
+
+}  // namespace
+
+std::string Validate(const BoundsOptions& options) {
+  if (!(options.rel_gap > 0.0 && options.rel_gap < 1.0))
+    return "bounds.rel_gap = " + Number(options.rel_gap) + ": must be > 0 and < 1";
+  if (!(options.time_limit > 0.0) || std::isnan(options.time_limit))
+    return "bounds.time_limit = " + Number(options.time_limit) + ": must be > 0 seconds";
+  if (options.starts < 1) return "bounds.starts = " + std::to_string(options.starts) + ": must be >= 1";
+  if (options.screening_points < 0)
+    return "bounds.screening_points = " + std::to_string(options.screening_points) + ": must be >= 0";
+  if (options.threads < 1) return "bounds.threads = " + std::to_string(options.threads) + ": must be >= 1";
+  return "";
+}
+
+void ValidateJointBox(const RobotModel<double>& robot, const JointBox& box, const std::string& source) {
+  const int n = robot.dof();
+  if (box.lower.size() != n || box.upper.size() != n) {
+    throw InputError(source, "box", "one interval per joint (" + std::to_string(n) + " for " + robot.name + ")",
+                     std::to_string(box.lower.size()) + " intervals");
+  }
+  for (int j = 0; j < n; ++j) {
+    const std::string field = "box[" + std::to_string(j) + "] (joint " + robot.joints[j].name + ")";
+    const double lo = box.lower[j], hi = box.upper[j];
+    if (std::isnan(lo) || std::isnan(hi)) throw InputError(source, field, "numbers", "NaN");
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      throw InputError(source, field, "finite limits [rad or m]", Number(lo) + "," + Number(hi));
+    if (!(lo < hi))
+      throw InputError(source, field, "a non-empty interval with lower < upper",
+                       Number(lo) + "," + Number(hi));
+  }
+}
+
+JointBox ParseJointBox(const std::string& text, const std::string& source) {
+  std::vector<double> lower, upper;
+  std::stringstream joints(text);
+  std::string item;
+  int index = 0;
+  while (std::getline(joints, item, ';')) {
+    const std::string field = "box[" + std::to_string(index) + "]";
+    const size_t comma = item.find(',');
+    if (comma == std::string::npos)
+      throw InputError(source, field, "\"lower,upper\" [rad or m]", "\"" + item + "\"");
+    auto parse = [&](const std::string& s) {
+      size_t used = 0;
+      double value = 0.0;
+      try {
+        value = std::stod(s, &used);
+      } catch (const std::exception&) {
+        throw InputError(source, field, "a number", "\"" + s + "\"");
+      }
+      if (s.find_first_not_of(" \t", used) != std::string::npos)
+        throw InputError(source, field, "a number", "\"" + s + "\"");
+      return value;
+    };
+    lower.push_back(parse(item.substr(0, comma)));
+    upper.push_back(parse(item.substr(comma + 1)));
+    ++index;
+  }
+  if (lower.empty()) throw InputError(source, "box", "\"lo,hi;lo,hi;...\", one pair per joint", "\"" + text + "\"");
+  return {Eigen::Map<Eigen::VectorXd>(lower.data(), lower.size()),
+          Eigen::Map<Eigen::VectorXd>(upper.data(), upper.size())};
+}
+
+JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const JointBox& box,
+                                         const BoundsOptions& options, const BoundsProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (const std::string message = Validate(options); !message.empty())
+    throw InputError("bounds options", message.substr(0, message.find(' ')), message);
+  ValidateJointBox(robot, box, "bounds box");
+  const int n = robot.dof();
+  if (n > kMaxJoints)
+    throw InputError(robot.source, "joints", "at most " + std::to_string(kMaxJoints) + " joints for bounds",
+                     std::to_string(n));
+
+  const Box user_box{box.lower, box.upper};
+  std::vector<Family> families(4);
+  families[0].name = "gravity";
+  families[0].objectives = MakeGravityObjectives(robot);
+  for (int i = 0; i < n; ++i)
+    families[0].programs.push_back({{ProgramKind::kGravity, i, 0, 1.0}, {ProgramKind::kGravity, i, 0, -1.0}});
+  const std::vector<std::pair<int, int>> pairs = UpperTriangle(n);
+  families[1].name = "gravity jacobian";
+  families[1].objectives = MakeGravityJacobianObjectives(robot);
+  for (const auto& [i, j] : pairs)
+    families[1].programs.push_back(
+        {{ProgramKind::kGravityJacobian, i, j, 1.0}, {ProgramKind::kGravityJacobian, i, j, -1.0}});
+  families[1].programs.push_back({{ProgramKind::kGravityNorm}});
+  families[2].name = "inertia";
+  families[2].objectives = MakeInertiaObjectives(robot);
+  for (const auto& [i, j] : pairs)
+    families[2].programs.push_back({{ProgramKind::kInertia, i, j, 1.0}, {ProgramKind::kInertia, i, j, -1.0}});
+  families[2].programs.push_back({{ProgramKind::kEigenMax}});
+  families[2].programs.push_back({{ProgramKind::kEigenMin}});
+  families[3].name = "coriolis";
+  families[3].objectives = MakeCoriolisObjectives(robot);
+  families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
+
+  // The attained side: Ipopt, in round-to-nearest.
+  {
+    ExtremumSolver solver;
+    const std::vector<Eigen::VectorXd> candidates = Candidates(user_box, options.screening_points);
+    for (Family& family : families) RunIpopt(robot, user_box, options, candidates, solver, &family);
+  }
+
+  // The sound side. Unlimited revolute joints spanning a whole period are searched over
+  // [lo, lo + 2π] rounded up, so the domain covers the circle and periodicity applies.
+  Box domain = user_box;
+  std::vector<bool> periodic(n, false);
+  {
+    UpwardRounding rounding;
+    for (int j = 0; j < n; ++j) {
+      if (robot.joints[j].type == models::JointType::kRevolute && box.upper[j] - box.lower[j] >= 2.0 * M_PI) {
+        periodic[j] = true;
+        domain.upper[j] = domain.lower[j] + std::nextafter(2.0 * M_PI, 7.0);
+      }
+    }
+  }
+  std::mutex progress_mutex;
+  double coriolis_lower = 0.0;
+  Eigen::VectorXd coriolis_witness;
+  auto search = [&](Family& family, double budget) {
+    UpwardRounding rounding;
+    SeedFromIpopt(&family, n);
+    BranchAndBoundOptions bb;
+    bb.rel_gap = options.rel_gap;
+    bb.time_limit = budget;
+    if (progress) {
+      bb.progress = [&](long left, double gap) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(family.name, left, gap);
+      };
+    }
+    family.result = MaximizeOverBox(*family.objectives, domain, periodic, family.initial_lower,
+                                    family.initial_witness, bb);
+  };
+  const auto searches = std::chrono::steady_clock::now();
+  if (options.threads > 1) {
+    std::vector<std::thread> threads;
+    for (Family& family : families) threads.emplace_back([&, f = &family] { search(*f, options.time_limit); });
+    for (std::thread& t : threads) t.join();
+  } else {
+    for (size_t f = 0; f < families.size(); ++f) {
+      const double left = std::max(options.time_limit - Seconds(searches), 0.0);
+      search(families[f], left / static_cast<double>(families.size() - f));
+    }
+  }
+  {
+    UpwardRounding rounding;
+    // k_c's attained side: ‖(xᵀΓ[k]x)_k‖ / ‖x‖² at every Ipopt point and the search's witness.
+    for (const Eigen::VectorXd& point : families[3].ipopt_points) {
+      const double value = CoriolisConstantAttained(robot, point.head(n), point.tail(n));
+      if (value > coriolis_lower) {
+        coriolis_lower = value;
+        coriolis_witness = point.head(n);
+      }
+    }
+    if (families[3].result.witness[0].size() == n) {
+      const double value = CoriolisConstantAttained(robot, families[3].result.witness[0]);
+      if (value > coriolis_lower) {
+        coriolis_lower = value;
+        coriolis_witness = families[3].result.witness[0];
+      }
+    }
+  }
+
+  JointSpaceBounds out;
+  out.robot_name = robot.name;
+  out.model_hash = models::ModelHash(robot);
+  out.box = box;
+  out.options = options;
+  const std::string ipopt_signs = Starts(options, true);
+  const std::string ipopt_unit = Starts(options, false);
+
+  const Family& g = families[0];
+  const std::string g_method = ipopt_signs + " of ±g_i + interval branch-and-bound, mean-value form with the closed-form interval ∂g/∂q" + Collapsed(g.result);
+  for (int i = 0; i < n; ++i) out.gravity_abs_max.push_back(FromSearch(g, i, g_method, false));
+
+  const Family& gj = families[1];
+  const std::string gj_method = ipopt_signs + " of ±∂g_i/∂q_j + interval branch-and-bound, mean-value form with interval forward-mode Jets of the closed-form ∂g/∂q" + Collapsed(gj.result);
+  out.gravity_jacobian_abs_max.assign(n, std::vector<Enclosure>(n));
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const auto [i, j] = pairs[p];
+    out.gravity_jacobian_abs_max[i][j] = out.gravity_jacobian_abs_max[j][i] = FromSearch(gj, static_cast<int>(p), gj_method, false);
+  }
+  out.gravity_lipschitz = FromSearch(gj, static_cast<int>(pairs.size()),
+      ipopt_unit + " of (vᵀ ∂g/∂q v)² over (q, unit v) + interval branch-and-bound of ‖∂g/∂q‖₂ ≤ ‖G_c‖₂ + ‖G_r‖∞ (Weyl; ‖G_c‖₂ verified by interval LDLᵀ)" + Collapsed(gj.result), false);
+  for (int i = 0; i < n; ++i)
+    out.gravity_jacobian_row_sum.push_back(SumOfExtremes(out.gravity_jacobian_abs_max[i],
+        "sum of per-entry maxima Σ_j max_q |∂g_i/∂q_j| (Meza eq. (10): a sum of maxima, each at its own configuration, not the maximum of a sum)"));
+
+  const Family& m = families[2];
+  const std::string m_method = ipopt_signs + " of ±M_ij + interval branch-and-bound, mean-value form with the closed-form interval ∂M/∂q" + Collapsed(m.result);
+  out.inertia_abs_max.assign(n, std::vector<Enclosure>(n));
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const auto [i, j] = pairs[p];
+    out.inertia_abs_max[i][j] = out.inertia_abs_max[j][i] = FromSearch(m, static_cast<int>(p), m_method, false);
+  }
+  for (int i = 0; i < n; ++i)
+    out.inertia_row_sum.push_back(SumOfExtremes(out.inertia_abs_max[i],
+        "sum of per-entry maxima Σ_j max_q |M_ij(q)| (Meza eqs. (11), (12): a sum of maxima, not the maximum of a sum)"));
+  const std::string eig = " + interval branch-and-bound on M(q) in mean-value form, eigenvalue bound λ(M_c) ∓ ρ(M_r) ≤ ‖M_r‖∞ (Rohn/Weyl) with λ(M_c) verified by interval LDLᵀ" + Collapsed(m.result);
+  out.inertia_eigen_max = FromSearch(m, static_cast<int>(pairs.size()), ipopt_unit + " of vᵀMv over (q, unit v)" + eig, false);
+  out.inertia_eigen_min = FromSearch(m, static_cast<int>(pairs.size()) + 1, ipopt_unit + " of −vᵀMv over (q, unit v)" + eig, true);
+
+  const Family& c = families[3];
+  Enclosure& kc = out.coriolis_constant;
+  kc.lower = coriolis_lower;
+  kc.upper = c.result.upper[0];
+  kc.witness = coriolis_witness;
+  kc.method = ipopt_unit + " of ‖(xᵀΓ[k]x)_k‖² over (q, unit x) (= k_c(q)² since every Γ[k] is symmetric) + interval branch-and-bound of φ(q) = sqrt(Σ_k ‖Γ[k](q)‖₂²) ≥ k_c(q) (Cauchy–Schwarz), Γ in mean-value form from interval Jets; part of the gap is that relaxation's" + Collapsed(c.result);
+  kc.status = c.status[0];
+  kc.gap = RelativeGap(kc.lower, kc.upper);
+  kc.reached_gap = c.result.reached_gap[0];
+  kc.boxes = c.result.boxes;
+  kc.seconds = c.ipopt_seconds + c.result.seconds;
+
+  for (const Family& family : families) out.time_limit_hit = out.time_limit_hit || family.result.time_limit_hit;
+  out.seconds = Seconds(start);
+  return out;
+}
+
+}  // namespace robocert::analysis
