@@ -1,0 +1,217 @@
+#include "analysis/config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "controllers/yaml_values.h"
+#include "models/catalog.h"
+#include "models/input_error.h"
+#include "models/yaml_reader.h"
+
+namespace robocert::analysis {
+namespace {
+
+using controllers::ReadBool;
+using controllers::ReadChoice;
+using controllers::ReadGains;
+using controllers::ReadNonNegative;
+using controllers::ReadVector;
+using models::YamlField;
+
+// Top-level sections. A new section (e.g. `certify:`) is one more entry here and in Config.
+const std::vector<std::string> kTopLevelKeys = {"robot",      "units",   "controller", "task",
+                                                "simulation", "metrics", "description"};
+
+models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& base_directory) {
+  const std::string name = field.String("a robot: a catalog name or a .yaml/.urdf path");
+  for (const std::string& known : models::CatalogNames()) {
+    if (name == known) return models::LoadRobot(name);
+  }
+  const std::filesystem::path path(name);
+  const std::string extension = path.extension().string();
+  if (extension != ".yaml" && extension != ".yml" && extension != ".urdf") {
+    std::string names;
+    for (const std::string& known : models::CatalogNames()) {
+      if (!names.empty()) names.append(", ");
+      names.append(known);
+    }
+    field.Fail("a built-in robot (" + names + ") or a robot file ending in .yaml, .yml or .urdf",
+               field.Describe());
+  }
+  const std::filesystem::path resolved =
+      path.is_absolute() ? path : std::filesystem::path(base_directory) / path;
+  if (!std::filesystem::exists(resolved)) {
+    std::string found = resolved.string();
+    found.append(" does not exist");
+    field.Fail("an existing robot file", found);
+  }
+  return models::LoadRobot(resolved.string());
+}
+
+Eigen::VectorXd Angles(const YamlField& field, int n, double rad_per, const std::string& what) {
+  return ReadVector(field, n, what) * rad_per;
+}
+
+Task ReadTask(const YamlField& s, int n, double rad_per, const std::string& angle) {
+  s.ExpectMap({"setpoint", "setpoints", "hold", "duration", "step", "initial_q", "initial_qd"});
+  const std::string positions = "joint positions in " + angle;
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  if (auto f = s.Optional("initial_q")) q0 = Angles(*f, n, rad_per, positions);
+  const int forms = s.Has("setpoint") + s.Has("setpoints") + s.Has("step");
+  if (forms != 1) {
+    s.Fail("exactly one of task.setpoint, task.setpoints or task.step",
+           std::to_string(forms) + " of them");
+  }
+  Task task;
+  if (auto f = s.Optional("setpoint")) {
+    const Eigen::VectorXd q_d = Angles(*f, n, rad_per, positions);
+    task = SetpointTask(q_d, ReadNonNegative(s.Required("duration"), "a duration in s", true), q0);
+    if (s.Has("hold")) s.Required("hold").Fail("no hold with a single setpoint (use duration)", "hold");
+  } else if (auto f = s.Optional("setpoints")) {
+    std::vector<Eigen::VectorXd> setpoints;
+    for (const YamlField& e : f->Elements(1)) setpoints.push_back(Angles(e, n, rad_per, positions));
+    task = ScheduleTask(setpoints, ReadNonNegative(s.Required("hold"), "a hold time in s", true),
+                        q0);
+    if (s.Has("duration")) {
+      s.Required("duration").Fail("no duration with setpoints (it is hold × their number)",
+                                  "duration");
+    }
+  } else {
+    const YamlField step = s.Required("step");
+    step.ExpectMap({"joint", "amplitude", "base", "hold", "settle"});
+    const int joint = static_cast<int>(
+        controllers::ReadInteger(step.Required("joint"), 0, n - 1, "a joint index from 0"));
+    const double amplitude = step.Required("amplitude").Number("a step amplitude in " + angle);
+    Eigen::VectorXd base = q0;
+    if (auto b = step.Optional("base")) base = Angles(*b, n, rad_per, positions);
+    const double hold = ReadNonNegative(step.Required("hold"), "a hold time in s", true);
+    double settle = 0.0;
+    if (auto t = step.Optional("settle")) settle = ReadNonNegative(*t, "a settle time in s", false);
+    task = JointStepTask(base, joint, amplitude * rad_per, hold, settle);
+    if (!s.Has("initial_q")) q0 = base;
+    task.q0 = q0;
+  }
+  task.qd0 = Eigen::VectorXd::Zero(n);
+  if (auto f = s.Optional("initial_qd")) {
+    task.qd0 = Angles(*f, n, rad_per, "joint velocities in " + angle + "/s");
+  }
+  return task;
+}
+
+SimulatorOptions ReadSimulation(const YamlField& s, int n, double rad_per,
+                                const std::string& angle) {
+  s.ExpectMap({"integrator", "abs_tolerance", "rel_tolerance", "rk4_step", "control_period",
+               "output_period", "saturation", "velocity_estimator", "encoder_counts", "friction",
+               "plant"});
+  SimulatorOptions o;
+  if (auto f = s.Optional("integrator")) {
+    o.integrator = ReadChoice(*f, {"dopri5", "rk4"}) == "rk4" ? Integrator::kRk4
+                                                              : Integrator::kDopri5;
+  }
+  if (auto f = s.Optional("abs_tolerance")) {
+    o.abs_tolerance = ReadNonNegative(*f, "an absolute tolerance", true);
+  }
+  if (auto f = s.Optional("rel_tolerance")) {
+    o.rel_tolerance = ReadNonNegative(*f, "a relative tolerance", false);
+  }
+  if (auto f = s.Optional("rk4_step")) o.rk4_step = ReadNonNegative(*f, "a step in s", true);
+  if (auto f = s.Optional("control_period")) {
+    o.control_period = ReadNonNegative(*f, "a period in s (0: continuous time)", false);
+  }
+  if (auto f = s.Optional("output_period")) {
+    o.output_period = ReadNonNegative(*f, "a period in s", true);
+  }
+  if (auto f = s.Optional("saturation")) o.saturation = ReadBool(*f);
+  if (auto f = s.Optional("velocity_estimator")) {
+    f->ExpectMap({"type", "a", "b"});
+    const std::string type = ReadChoice(
+        f->Required("type"), {"exact", "backward-difference", "filter", "unit-gain-filter"});
+    o.velocity.type = type == "exact"                 ? VelocityEstimatorType::kExact
+                      : type == "backward-difference" ? VelocityEstimatorType::kBackwardDifference
+                      : type == "filter"              ? VelocityEstimatorType::kFilter
+                                                      : VelocityEstimatorType::kUnitGainFilter;
+    if (auto a = f->Optional("a")) o.velocity.a = ReadNonNegative(*a, "a filter pole in 1/s", true);
+    if (auto b = f->Optional("b")) o.velocity.b = ReadNonNegative(*b, "a filter gain in 1/s", true);
+  }
+  if (auto f = s.Optional("encoder_counts")) {
+    o.encoder_counts = controllers::ReadInteger(*f, 0, 1L << 40, "encoder counts per revolution");
+  }
+  if (auto f = s.Optional("friction")) {
+    f->ExpectMap({"viscous", "coulomb", "coulomb_velocity_scale"});
+    if (auto v = f->Optional("viscous")) {
+      o.viscous_friction =
+          ReadGains(*v, n, "viscous coefficients in N·m·s/" + angle, false) / rad_per;
+    }
+    if (auto c = f->Optional("coulomb")) {
+      o.coulomb_friction = ReadGains(*c, n, "Coulomb torques in N·m", false);
+    }
+    if (auto v = f->Optional("coulomb_velocity_scale")) {
+      o.coulomb_velocity_scale =
+          ReadNonNegative(*v, "a velocity in " + angle + "/s (0: exact sign)", false) * rad_per;
+    }
+  }
+  if (auto f = s.Optional("plant")) {
+    f->ExpectMap({"mass_scale", "payload_mass"});
+    if (auto m = f->Optional("mass_scale")) {
+      o.plant.mass_scale = ReadNonNegative(*m, "a mass scale factor", true);
+    }
+    if (auto m = f->Optional("payload_mass")) {
+      o.plant.payload_mass = ReadNonNegative(*m, "a payload mass in kg", false);
+    }
+  }
+  controllers::ThrowIfInvalid(Validate(o, n), s.source());
+  return o;
+}
+
+MetricsOptions ReadMetrics(const YamlField& s, double rad_per, const std::string& angle) {
+  s.ExpectMap({"settling_fraction", "settling_floor", "rise_low", "rise_high"});
+  MetricsOptions o;
+  if (auto f = s.Optional("settling_fraction")) {
+    o.settling_fraction = ReadNonNegative(*f, "a fraction in (0, 1)", true);
+  }
+  if (auto f = s.Optional("settling_floor")) {
+    o.settling_floor = ReadNonNegative(*f, "an angle in " + angle, false) * rad_per;
+  }
+  if (auto f = s.Optional("rise_low")) o.rise_low = f->Number("a fraction in (0, 1)");
+  if (auto f = s.Optional("rise_high")) o.rise_high = f->Number("a fraction in (0, 1)");
+  controllers::ThrowIfInvalid(Validate(o), s.source());
+  return o;
+}
+
+}  // namespace
+
+Config ParseConfig(const std::string& text, const std::string& source,
+                   const std::string& base_directory) {
+  const YamlField root = YamlField::Parse(text, source);
+  root.ExpectMap(kTopLevelKeys);
+  Config config;
+  config.source = source;
+  const std::string units = ReadChoice(root.Required("units"), {"deg", "rad"});
+  config.units = units == "deg" ? controllers::AngleUnits::kDeg : controllers::AngleUnits::kRad;
+  const double rad_per = controllers::RadiansPer(config.units);
+  if (auto f = root.Optional("description")) f->String("a description", true);
+  const YamlField robot = root.Required("robot");
+  config.robot_name = robot.String("a robot name or path");
+  config.robot = ReadRobot(robot, base_directory);
+  const int n = config.robot.dof();
+  config.controller = controllers::ParseControllerSpec(root.Required("controller"), config.units, n);
+  config.task = ReadTask(root.Required("task"), n, rad_per, units);
+  controllers::ThrowIfInvalid(Validate(config.task, n, "task"), source);
+  if (auto f = root.Optional("simulation")) {
+    config.simulation = ReadSimulation(*f, n, rad_per, units);
+  }
+  if (auto f = root.Optional("metrics")) config.metrics = ReadMetrics(*f, rad_per, units);
+  return config;
+}
+
+Config LoadConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "a readable config file", "cannot open it");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return ParseConfig(text.str(), path, parent.empty() ? "." : parent.string());
+}
+
+}  // namespace robocert::analysis

@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// A whole config file (docs/config.md): the robot, the angle units, the controller, the task,
+/// the simulation and the metrics. Later sections (`certify:`) are added as further members and
+/// further entries of the top-level key list in config.cc; everything else is rejected.
+
+#include <string>
+
+#include "analysis/metrics.h"
+#include "analysis/simulator.h"
+#include "analysis/task.h"
+#include "controllers/controller_config.h"
+#include "models/robot_model.h"
+
+namespace robocert::analysis {
+
+/// A parsed, unit-converted, validated config, all in SI.
+struct Config {
+  std::string source;       ///< the file it came from (or the name given to ParseConfig)
+  std::string robot_name;   ///< `robot:` as written: a catalog name or a path
+  models::RobotModel<double> robot;  ///< the nominal robot (the controller's model)
+  controllers::AngleUnits units{controllers::AngleUnits::kRad};  ///< `units:` as written
+  controllers::ControllerSpec controller;
+  Task task;
+  SimulatorOptions simulation;
+  MetricsOptions metrics;
+};
+
+/// Parses a config's text. A relative robot path is taken relative to `base_directory`.
+/// @throws InputError naming `source`, the key path (e.g. "controller.joints[1].kv.outputs") and
+/// what was expected, for malformed YAML, unknown or missing keys (`units` is required), wrong
+/// sizes, bad values; robot-file errors name the robot file.
+Config ParseConfig(const std::string& text, const std::string& source,
+                   const std::string& base_directory = ".");
+
+/// Reads and parses a config file. @throws InputError when it cannot be read or is invalid.
+Config LoadConfig(const std::string& path);
+
+}  // namespace robocert::analysis

@@ -1,0 +1,372 @@
+#include "analysis/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "analysis/plant_dynamics.h"
+#include "controllers/gain_checks.h"
+
+namespace robocert::analysis {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+std::string Field(const std::string& name, double value, const std::string& rule) {
+  std::ostringstream out;
+  out << "simulation." << name << " = " << value << ": " << rule;
+  return out.str();
+}
+
+// The parts of the loop shared by the sampled and the continuous simulation.
+class Loop {
+ public:
+  Loop(const models::RobotModel<double>& robot, const controllers::Controller& controller,
+       const Task& task, const SimulatorOptions& options)
+      : plant_(PlantModel(robot, options), options.coulomb_velocity_scale),
+        controller_(controller),
+        task_(task),
+        options_(options),
+        n_(robot.dof()),
+        limit_(n_),
+        quantum_(options.encoder_counts > 0
+                     ? 2.0 * std::numbers::pi / static_cast<double>(options.encoder_counts)
+                     : 0.0) {
+    for (int i = 0; i < n_; ++i) {
+      limit_[i] = options.saturation ? robot.joints[i].effort_limit
+                                     : std::numeric_limits<double>::infinity();
+    }
+    input_.qd_d = Eigen::VectorXd::Zero(n_);
+    tau_.assign(n_, 0.0);
+  }
+
+  int n() const { return n_; }
+  PlantDynamics& plant() { return plant_; }
+  std::vector<double>& tau() { return tau_; }
+
+  // Encoder quantization of revolute joints: q_meas = Δ round(q / Δ).
+  Eigen::VectorXd Measure(const double* q) const {
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(q, n_);
+    if (quantum_ > 0.0) {
+      for (int i = 0; i < n_; ++i) {
+        if (plant_.robot().joints[i].type == models::JointType::kRevolute) {
+          out[i] = quantum_ * std::round(out[i] / quantum_);
+        }
+      }
+    }
+    return out;
+  }
+
+  // Evaluates the controller on input_ (already filled) and stores τ_cmd and saturated τ.
+  void Control() {
+    tau_cmd_ = controller_.Torque(input_);
+    if (tau_cmd_.size() != n_ || !tau_cmd_.allFinite()) {
+      throw std::runtime_error("simulate: controller " + controller_.Name() +
+                               " returned a non-finite torque at t = " +
+                               std::to_string(input_.t));
+    }
+    for (int i = 0; i < n_; ++i) tau_[i] = std::clamp(tau_cmd_[i], -limit_[i], limit_[i]);
+  }
+
+  void Record(SimulationTrace& trace, int j, const double* x) const {
+    trace.t[j] = input_.t;
+    trace.q.col(j) = Eigen::Map<const Eigen::VectorXd>(x, n_);
+    trace.qd.col(j) = Eigen::Map<const Eigen::VectorXd>(x + n_, n_);
+    trace.q_d.col(j) = input_.q_d;
+    trace.tau.col(j) = Eigen::Map<const Eigen::VectorXd>(tau_.data(), n_);
+    trace.tau_cmd.col(j) = tau_cmd_;
+  }
+
+  SimulationTrace Allocate(int samples) const {
+    SimulationTrace trace;
+    trace.t.resize(samples);
+    trace.q.resize(n_, samples);
+    trace.qd.resize(n_, samples);
+    trace.q_d.resize(n_, samples);
+    trace.tau.resize(n_, samples);
+    trace.tau_cmd.resize(n_, samples);
+    trace.effort_limit = limit_;
+    return trace;
+  }
+
+  controllers::ControllerInput& input() { return input_; }
+  const controllers::Controller& controller() const { return controller_; }
+  const Task& task() const { return task_; }
+  const SimulatorOptions& options() const { return options_; }
+
+ private:
+  PlantDynamics plant_;
+  const controllers::Controller& controller_;
+  const Task& task_;
+  const SimulatorOptions& options_;
+  int n_;
+  Eigen::VectorXd limit_;
+  double quantum_;
+  controllers::ControllerInput input_;
+  std::vector<double> tau_;
+  Eigen::VectorXd tau_cmd_;
+};
+
+// Number of whole periods of length h in [0, T] (tolerating rounding of T/h).
+int Periods(double T, double h) { return static_cast<int>(std::floor(T / h + 1e-9)); }
+
+SimulationTrace SimulateSampled(Loop& loop) {
+  const int n = loop.n();
+  const SimulatorOptions& options = loop.options();
+  const Task& task = loop.task();
+  const double T = options.control_period;
+  const int K = Periods(task.duration, T);
+  SimulationTrace trace = loop.Allocate(K + 1);
+
+  State x(2 * n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = task.q0[i];
+    x[n + i] = task.qd0[i];
+  }
+  Eigen::VectorXd z = loop.controller().InitialState();
+  SampledVelocityEstimator estimator(options.velocity, T);
+  estimator.Reset(loop.Measure(x.data()));
+
+  std::vector<double>& tau = loop.tau();
+  PlantDynamics& plant = loop.plant();
+  const auto rhs = [&](const State& s, State& ds, double /*t*/) {
+    for (int i = 0; i < n; ++i) ds[i] = s[n + i];
+    plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
+  };
+  auto controlled = odeint::make_controlled(options.abs_tolerance, options.rel_tolerance,
+                                            odeint::runge_kutta_dopri5<State>());
+  odeint::runge_kutta4<State> rk4;
+  const int rk4_substeps = std::max(1, static_cast<int>(std::ceil(T / options.rk4_step - 1e-9)));
+  double dt = T;  // dopri5's step suggestion, carried from period to period
+
+  controllers::ControllerInput& input = loop.input();
+  for (int k = 0; k <= K; ++k) {
+    const double t_k = k * T;
+    input.t = t_k;
+    input.q = loop.Measure(x.data());
+    input.qd = estimator.Estimate(input.q, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n));
+    input.q_d = task.DesiredAt(t_k);
+    input.z = z;
+    loop.Control();
+    loop.Record(trace, k, x.data());
+    if (k == K) break;
+    if (z.size() > 0) z += T * loop.controller().StateDerivative(input);
+
+    // The plant between samples, τ held (zero-order hold).
+    if (options.integrator == Integrator::kRk4) {
+      double t = t_k;
+      const double h = T / rk4_substeps;
+      for (int j = 0; j < rk4_substeps; ++j, t += h) rk4.do_step(rhs, x, t, h);
+      continue;
+    }
+    controlled.reset();  // τ jumped: the first-same-as-last derivative is stale
+    double t = t_k;
+    const double t_end = t_k + T;
+    while (t_end - t > 1e-14 * std::max(1.0, t_end)) {
+      double h = std::min(dt, t_end - t);
+      const bool truncated = h < dt;
+      if (controlled.try_step(rhs, x, t, h) == odeint::success) {
+        if (!truncated || h > dt) dt = h;
+      } else {
+        dt = h;
+        if (dt < 1e-14) {
+          throw std::runtime_error("simulate: the integrator's step fell below 1e-14 s at t = " +
+                                   std::to_string(t) + " (the closed loop may be unstable)");
+        }
+      }
+    }
+  }
+  return trace;
+}
+
+SimulationTrace SimulateContinuous(Loop& loop) {
+  const int n = loop.n();
+  const SimulatorOptions& options = loop.options();
+  const Task& task = loop.task();
+  const controllers::Controller& controller = loop.controller();
+  const int m = controller.state_size();
+  const bool filter = options.velocity.IsFilter();
+  const double a = options.velocity.a, gain = options.velocity.Gain();
+  const int size = 2 * n + m + (filter ? n : 0);
+
+  State x(size, 0.0);
+  for (int i = 0; i < n; ++i) {
+    x[i] = task.q0[i];
+    x[n + i] = task.qd0[i];
+  }
+  const Eigen::VectorXd z0 = controller.InitialState();
+  for (int i = 0; i < m; ++i) x[2 * n + i] = z0[i];
+  if (filter) {
+    const Eigen::VectorXd q_meas = loop.Measure(x.data());
+    for (int i = 0; i < n; ++i) x[2 * n + m + i] = q_meas[i];
+  }
+
+  controllers::ControllerInput& input = loop.input();
+  int step = 0;
+  // Fills input_ from the full state and evaluates the controller (τ in loop.tau()).
+  const auto control = [&](const State& s, double t) {
+    input.t = t;
+    input.q = loop.Measure(s.data());
+    if (filter) {
+      input.qd = gain * (input.q - Eigen::Map<const Eigen::VectorXd>(s.data() + 2 * n + m, n));
+    } else {
+      input.qd = Eigen::Map<const Eigen::VectorXd>(s.data() + n, n);
+    }
+    input.q_d = task.setpoints[step];
+    input.z = Eigen::Map<const Eigen::VectorXd>(s.data() + 2 * n, m);
+    loop.Control();
+  };
+  std::vector<double>& tau = loop.tau();
+  PlantDynamics& plant = loop.plant();
+  const auto rhs = [&](const State& s, State& ds, double t) {
+    control(s, t);
+    for (int i = 0; i < n; ++i) ds[i] = s[n + i];
+    plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
+    if (m > 0) {
+      const Eigen::VectorXd z_dot = controller.StateDerivative(input);
+      for (int i = 0; i < m; ++i) ds[2 * n + i] = z_dot[i];
+    }
+    if (filter) {
+      for (int i = 0; i < n; ++i) ds[2 * n + m + i] = a * (input.q[i] - s[2 * n + m + i]);
+    }
+  };
+
+  const double h_out = options.output_period;
+  const int J = Periods(task.duration, h_out);
+  SimulationTrace trace = loop.Allocate(J + 1);
+  int recorded = 0;
+  const auto observer = [&](const State& s, double t) {
+    if (recorded > J || std::abs(t - recorded * h_out) > 1e-9 * std::max(1.0, t)) return;
+    control(s, recorded * h_out);
+    loop.Record(trace, recorded, s.data());
+    ++recorded;
+  };
+  for (step = 0; step < task.steps(); ++step) {
+    // Integrate each step on its own: q_d jumps at the step boundaries.
+    const double t0 = task.start_times[step];
+    const double t1 = step + 1 < task.steps() ? task.start_times[step + 1] : J * h_out;
+    if (!(t1 > t0)) continue;
+    std::vector<double> times{t0};
+    for (int j = recorded; j <= J && j * h_out < t1 - 1e-12; ++j) {
+      if (j * h_out > t0 + 1e-12) times.push_back(j * h_out);
+    }
+    times.push_back(t1);
+    const double dt0 = std::min(1e-4, t1 - t0);
+    if (options.integrator == Integrator::kRk4) {
+      odeint::integrate_times(odeint::runge_kutta4<State>(), rhs, x, times.begin(), times.end(),
+                              options.rk4_step, observer);
+    } else {
+      odeint::integrate_times(
+          odeint::make_dense_output(options.abs_tolerance, options.rel_tolerance,
+                                    odeint::runge_kutta_dopri5<State>()),
+          rhs, x, times.begin(), times.end(), dt0, observer);
+    }
+    // A sample at exactly t1 belongs to the next step (its q_d): record it again there.
+    if (step + 1 < task.steps() && recorded > 0 &&
+        std::abs(trace.t[recorded - 1] - t1) < 1e-9 * std::max(1.0, t1)) {
+      --recorded;
+    }
+  }
+  if (recorded != J + 1) {
+    throw std::logic_error("simulate: recorded " + std::to_string(recorded) + " of " +
+                           std::to_string(J + 1) + " samples");
+  }
+  return trace;
+}
+
+}  // namespace
+
+std::string ToString(Integrator integrator) {
+  return integrator == Integrator::kDopri5 ? "dopri5" : "rk4";
+}
+
+std::string Validate(const SimulatorOptions& options, int n) {
+  if (!(options.abs_tolerance > 0.0) || !std::isfinite(options.abs_tolerance)) {
+    return Field("abs_tolerance", options.abs_tolerance, "must be a finite number > 0");
+  }
+  if (!(options.rel_tolerance >= 0.0) || !std::isfinite(options.rel_tolerance)) {
+    return Field("rel_tolerance", options.rel_tolerance, "must be a finite number >= 0");
+  }
+  if (!(options.rk4_step > 0.0) || !std::isfinite(options.rk4_step)) {
+    return Field("rk4_step", options.rk4_step, "must be a finite step > 0 s");
+  }
+  if (!(options.control_period >= 0.0) || !std::isfinite(options.control_period)) {
+    return Field("control_period", options.control_period, "must be >= 0 s (0: continuous)");
+  }
+  if (!(options.output_period > 0.0) || !std::isfinite(options.output_period)) {
+    return Field("output_period", options.output_period, "must be a finite period > 0 s");
+  }
+  if (options.velocity.type == VelocityEstimatorType::kBackwardDifference &&
+      options.control_period == 0.0) {
+    return "simulation.velocity_estimator.type = backward-difference: needs a sampled "
+           "controller (simulation.control_period > 0)";
+  }
+  if (std::string m = analysis::Validate(options.velocity, "simulation.velocity_estimator");
+      !m.empty()) {
+    return m;
+  }
+  if (options.encoder_counts < 0) {
+    return Field("encoder_counts", static_cast<double>(options.encoder_counts),
+                 "must be >= 0 counts per revolution (0: exact)");
+  }
+  if (std::string m = controllers::Validate(options.plant, "simulation.plant"); !m.empty()) {
+    return m;
+  }
+  if (options.viscous_friction.size() > 0) {
+    if (std::string m = controllers::CheckGains(options.viscous_friction, n,
+                                                "simulation.friction.viscous", false);
+        !m.empty()) {
+      return m;
+    }
+  }
+  if (options.coulomb_friction.size() > 0) {
+    if (std::string m = controllers::CheckGains(options.coulomb_friction, n,
+                                                "simulation.friction.coulomb", false);
+        !m.empty()) {
+      return m;
+    }
+  }
+  if (!(options.coulomb_velocity_scale >= 0.0) || !std::isfinite(options.coulomb_velocity_scale)) {
+    return Field("friction.coulomb_velocity_scale", options.coulomb_velocity_scale,
+                 "must be >= 0 rad/s (0: exact sign)");
+  }
+  return "";
+}
+
+models::RobotModel<double> PlantModel(const models::RobotModel<double>& robot,
+                                      const SimulatorOptions& options) {
+  models::RobotModel<double> plant = controllers::ChangedModel(robot, options.plant);
+  for (int i = 0; i < plant.dof(); ++i) {
+    if (options.viscous_friction.size() > 0) {
+      plant.joints[i].viscous_friction = options.viscous_friction[i];
+    }
+    if (options.coulomb_friction.size() > 0) {
+      plant.joints[i].coulomb_friction = options.coulomb_friction[i];
+    }
+  }
+  return plant;
+}
+
+SimulationTrace Simulate(const models::RobotModel<double>& robot,
+                         const controllers::Controller& controller, const Task& task,
+                         const SimulatorOptions& options) {
+  const int n = robot.dof();
+  if (const std::string m = Validate(options, n); !m.empty()) throw std::invalid_argument(m);
+  if (const std::string m = Validate(task, n, "task"); !m.empty()) throw std::invalid_argument(m);
+  if (controller.dof() != n) {
+    throw std::invalid_argument("simulate: controller " + controller.Name() + " is for " +
+                                std::to_string(controller.dof()) + " joints, the robot has " +
+                                std::to_string(n));
+  }
+  Loop loop(robot, controller, task, options);
+  return options.control_period > 0.0 ? SimulateSampled(loop) : SimulateContinuous(loop);
+}
+
+}  // namespace robocert::analysis

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// The closed-loop simulator: robot dynamics (eq. (1) with friction) integrated by Boost.Odeint,
+/// a controller run in continuous time or sampled with zero-order hold, actuator saturation,
+/// estimated velocities, encoder quantization and model mismatch between controller and plant.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "analysis/task.h"
+#include "analysis/velocity_estimator.h"
+#include "controllers/controller.h"
+#include "controllers/model_estimate.h"
+#include "models/robot_model.h"
+
+namespace robocert::analysis {
+
+enum class Integrator {
+  kDopri5,  ///< adaptive Dormand–Prince 5(4) (odeint runge_kutta_dopri5, controlled / dense)
+  kRk4,     ///< classical Runge–Kutta 4 with a fixed step
+};
+
+/// "dopri5" or "rk4".
+std::string ToString(Integrator integrator);
+
+/// Everything about a simulation except the robot, the controller and the task. The defaults
+/// are an ideal continuous-time loop with saturation at the robot's effort limits.
+struct SimulatorOptions {
+  Integrator integrator{Integrator::kDopri5};
+  double abs_tolerance{1e-9};  ///< dopri5 absolute error tolerance per step [state units]
+  double rel_tolerance{1e-9};  ///< dopri5 relative error tolerance per step [-]
+  double rk4_step{1e-4};       ///< rk4 step [s]; in sampled mode shortened to divide the period
+  /// Controller period T [s]; 0 runs the controller in continuous time. With T > 0 the torque
+  /// is computed at t = kT and held constant until t = (k+1)T (zero-order hold), and the
+  /// controller's states are advanced by forward Euler, z_{k+1} = z_k + T ż_k.
+  double control_period{0.0};
+  double output_period{1e-3};  ///< trace spacing in continuous time [s] (sampled: T)
+  bool saturation{true};       ///< clip τ to ± the robot's effort limits
+  VelocityEstimatorOptions velocity;
+  long encoder_counts{0};  ///< counts per revolution of revolute joints; 0: exact positions
+  /// The plant relative to the robot of the config (the controller keeps its own model).
+  controllers::ModelChange plant;
+  Eigen::VectorXd viscous_friction;  ///< plant b [N·m·s/rad], size n; empty: the robot's
+  Eigen::VectorXd coulomb_friction;  ///< plant f_c [N·m], size n; empty: the robot's
+  double coulomb_velocity_scale{0.0};  ///< > 0: f_c tanh(q̇/v_s) instead of f_c sign(q̇) [rad/s]
+};
+
+/// Empty when valid for a robot with n joints; else "simulation.FIELD = VALUE: RULE".
+std::string Validate(const SimulatorOptions& options, int n);
+
+/// The sampled signals, one column per sample instant t_k.
+struct SimulationTrace {
+  Eigen::VectorXd t;        ///< sample times [s], size N
+  Eigen::MatrixXd q;        ///< true joint positions [rad], n × N
+  Eigen::MatrixXd qd;       ///< true joint velocities [rad/s], n × N
+  Eigen::MatrixXd q_d;      ///< desired positions [rad], n × N
+  Eigen::MatrixXd tau;      ///< applied (saturated) torque [N·m], held on [t_k, t_{k+1}), n × N
+  Eigen::MatrixXd tau_cmd;  ///< commanded torque before saturation [N·m], n × N
+  Eigen::VectorXd effort_limit;  ///< the limits used for saturation [N·m], size n
+
+  int samples() const { return static_cast<int>(t.size()); }
+};
+
+/// The plant a simulation runs: the robot with options.plant and the friction overrides.
+models::RobotModel<double> PlantModel(const models::RobotModel<double>& robot,
+                                      const SimulatorOptions& options);
+
+/// Runs `controller` on the plant made from `robot` through `task`.
+/// @throws std::invalid_argument when options, task or controller do not fit the robot.
+SimulationTrace Simulate(const models::RobotModel<double>& robot,
+                         const controllers::Controller& controller, const Task& task,
+                         const SimulatorOptions& options = {});
+
+}  // namespace robocert::analysis

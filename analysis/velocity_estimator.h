@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// How the controller obtains q̇: exactly, by backward difference of the measured positions
+/// (Reyes et al., Section 4), or by the filter b s/(s + a) (Li–Yu: 18 s/(s + 30)).
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace robocert::analysis {
+
+enum class VelocityEstimatorType {
+  kExact,               ///< the plant's true q̇
+  kBackwardDifference,  ///< (q_k − q_{k−1})/T of measured positions; sampled-data only
+  kFilter,              ///< b s/(s + a) q, as Li–Yu write it: DC gain b/a (0.6 for 18, 30)
+  kUnitGainFilter,      ///< a s/(s + a) q: the same pole with unit DC gain (NOTES, Li–Yu 5)
+};
+
+/// "exact", "backward-difference", "filter" or "unit-gain-filter".
+std::string ToString(VelocityEstimatorType type);
+
+struct VelocityEstimatorOptions {
+  VelocityEstimatorType type{VelocityEstimatorType::kExact};
+  double a{30.0};  ///< filter pole a > 0 [1/s] (Li–Yu: 30)
+  double b{18.0};  ///< filter gain b > 0 [1/s] of kFilter (Li–Yu: 18); kUnitGainFilter uses a
+
+  /// The numerator gain actually used: b, or a for the unit-gain filter.
+  double Gain() const { return type == VelocityEstimatorType::kUnitGainFilter ? a : b; }
+  bool IsFilter() const {
+    return type == VelocityEstimatorType::kFilter || type == VelocityEstimatorType::kUnitGainFilter;
+  }
+};
+
+/// Empty when valid; else names `prefix`.a or .b.
+std::string Validate(const VelocityEstimatorOptions& options, const std::string& prefix);
+
+/// The discrete-time estimator a sampled-data controller runs once per period T.
+///
+/// The filter is the exact zero-order-hold discretisation of its state form ẋ = a(q − x),
+/// v = g·(q − x) (g = Gain()): x_{k+1} = e^{−aT} x_k + (1 − e^{−aT}) q_k, v_k = g (q_k − x_k).
+/// Both the filter and the difference start from rest: v_0 = 0.
+class SampledVelocityEstimator {
+ public:
+  SampledVelocityEstimator(const VelocityEstimatorOptions& options, double period);
+
+  /// Starts from measured positions q0 (the filter state x_0 = q0, q_{−1} = q0).
+  void Reset(const Eigen::VectorXd& q0);
+  /// The estimate at this sample from the measured positions and (for kExact) the true q̇;
+  /// advances the internal state to the next sample.
+  Eigen::VectorXd Estimate(const Eigen::VectorXd& q_measured, const Eigen::VectorXd& qd_true);
+
+ private:
+  VelocityEstimatorOptions options_;
+  double period_;
+  double decay_;  // e^{−aT}
+  Eigen::VectorXd state_;  // previous measurement, or the filter state x
+};
+
+}  // namespace robocert::analysis

@@ -1,0 +1,17 @@
+robot: cicese-2dof
+units: deg            # angles in degrees, gains per degree
+controller:
+  type: fuzzy-pid
+  alpha: 2.0
+  joints:
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [2.97, 10.47, 17.45]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [1.66, 2.0, 2.5]}
+      ki: {breakpoints: [0.573, 5.73, 14.325, 28.65], outputs: [1.57, 1.92, 2.36]}
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [0.15, 0.87, 1.75]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [0.041, 0.26, 0.5]}
+      ki: {breakpoints: [5.73, 28.65, 57.3, 114.6], outputs: [0.0087, 0.035, 0.087]}
+task:
+  setpoints: [[45, 90], [90, 45], [45, 90]]
+  hold: 2.0
+simulation:
+  control_period: 0.001

@@ -1,0 +1,148 @@
+#include "analysis/config.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "models/input_error.h"
+
+namespace robocert::analysis {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kMeza = R"(robot: cicese-2dof
+units: deg
+controller:
+  type: fuzzy-pid
+  alpha: 2.0
+  joints:
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [2.97, 10.47, 17.45]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [1.66, 2.0, 2.5]}
+      ki: {breakpoints: [0.573, 5.73, 14.325, 28.65], outputs: [1.57, 1.92, 2.36]}
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [0.15, 0.87, 1.75]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [0.041, 0.26, 0.5]}
+      ki: {breakpoints: [5.73, 28.65, 57.3, 114.6], outputs: [0.0087, 0.035, 0.087]}
+task:
+  setpoints: [[45, 90], [90, 45], [45, 90]]
+  hold: 2.0
+simulation:
+  control_period: 0.001
+)";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The InputError message of parsing `text`, or "" when it parses.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseConfig(text, "test.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ParsesTheMezaExampleAndConvertsDegreesExactly) {
+  const Config config = ParseConfig(kMeza, "test.yaml");
+  EXPECT_EQ(config.robot.dof(), 2);
+  EXPECT_EQ(config.controller.type, "fuzzy-pid");
+  const auto& p = std::get<controllers::FuzzyPidParameters>(config.controller.parameters);
+  const double deg = std::numbers::pi / 180;
+  EXPECT_DOUBLE_EQ(p.joints[0].kp.k[2], 17.45 / deg);  // ≈ 1000 N·m/rad (NOTES, Meza 6)
+  EXPECT_NEAR(p.joints[0].kp.k[2], 999.8, 0.1);
+  EXPECT_DOUBLE_EQ(p.joints[0].kp.p[3], 30 * deg);
+  EXPECT_DOUBLE_EQ(p.joints[1].ki.p[0], 5.73 * deg);
+  EXPECT_EQ(p.alpha, 2.0);
+  EXPECT_EQ(config.task.steps(), 3);
+  EXPECT_DOUBLE_EQ(config.task.setpoints[1][0], 90 * deg);
+  EXPECT_EQ(config.task.duration, 6.0);
+  EXPECT_EQ(config.simulation.control_period, 0.001);
+}
+
+TEST(Config, ShippedExamplesParse) {
+  for (const char* name : {"meza-fuzzy-pid", "meza-classical-pid", "reyes-tanh", "reyes-atan",
+                           "pd-gravity"}) {
+    EXPECT_NO_THROW(LoadConfig(std::string(ROBOCERT_SOURCE_DIR) + "/examples/" + name + ".yaml"))
+        << name;
+  }
+}
+
+TEST(Config, BadConfigsThrowInputErrorNamingTheKey) {
+  struct Case {
+    std::string text, key;
+  };
+  const Case cases[] = {
+      {Replace(kMeza, "type: fuzzy-pid", "type: fuzzy-pd"), "controller.type"},
+      {Replace(kMeza, "units: deg\n", ""), "units"},
+      {Replace(kMeza, "units: deg", "units: grad"), "units"},
+      {Replace(kMeza, "[2, 4, 10, 30], outputs: [0.15", "[2, 10, 4, 30], outputs: [0.15"),
+       "controller.joints[1].kp.breakpoints"},
+      {Replace(kMeza, "[1.66, 2.0, 2.5]", "[-1.66, 2.0, 2.5]"), "controller.joints[0].kv.outputs"},
+      {Replace(kMeza, "    - kp: {breakpoints: [2, 4, 10, 30], outputs: [0.15, 0.87, 1.75]}\n"
+                      "      kv: {breakpoints: [2, 4, 10, 30], outputs: [0.041, 0.26, 0.5]}\n"
+                      "      ki: {breakpoints: [5.73, 28.65, 57.3, 114.6], outputs: [0.0087, 0.035, 0.087]}\n",
+               ""),
+       "controller.joints"},
+      {Replace(kMeza, "alpha: 2.0", "alpha: 2.0\n  beta: 1"), "controller.beta"},
+      {Replace(kMeza, "hold: 2.0", "hold: 2.0\n  hlod: 1"), "task.hlod"},
+      {Replace(kMeza, "control_period: 0.001", "control_period: -1"),
+       "simulation.control_period"},
+      {Replace(kMeza, "[[45, 90], [90, 45]", "[[45, 90, 0], [90, 45]"), "task.setpoints[0]"},
+      {Replace(kMeza, "robot: cicese-2dof", "robot: cicese-3dof"), "robot"},
+      {kMeza + "simulaton: {}\n", "simulaton"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_THAT(ErrorOf(c.text), HasSubstr("test.yaml: " + c.key)) << c.key;
+  }
+  // PD gains: negative and wrong count.
+  const std::string pd = "robot: cicese-2dof\nunits: rad\ncontroller: {type: pd-gravity, kp: "
+                         "[100, 10], kv: [10, 1]}\ntask: {setpoint: [0.5, 0.5], duration: 1}\n";
+  EXPECT_EQ(ErrorOf(pd), "");
+  EXPECT_THAT(ErrorOf(Replace(pd, "kp: [100, 10]", "kp: [100, -10]")), HasSubstr("controller.kp[1]"));
+  EXPECT_THAT(ErrorOf(Replace(pd, "kv: [10, 1]", "kv: [10, 1, 1]")),
+              HasSubstr("controller.kv: expected a list of 2"));
+}
+
+// The CLI's exit code and stderr for a config text.
+std::pair<int, std::string> RunCli(const std::string& text, const std::string& extra = "") {
+  const std::string dir = ::testing::TempDir();
+  const std::string config = dir + "/robocert_cli_config.yaml", err = dir + "/robocert_cli.err";
+  std::ofstream(config) << text;
+  const std::string command = std::string(ROBOCERT_CLI) + " simulate " + config + " " + extra +
+                              " > /dev/null 2> " + err;
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream message;
+  message << in.rdbuf();
+  return {WEXITSTATUS(status), message.str()};
+}
+
+TEST(SimulateCommand, ExitsTwoNamingTheKeyOnABadConfig) {
+  const auto [code, message] = RunCli(Replace(kMeza, "type: fuzzy-pid", "type: fuzzy-pd"));
+  EXPECT_EQ(code, 2);
+  EXPECT_THAT(message, HasSubstr("controller.type"));
+  EXPECT_THAT(message, HasSubstr("fuzzy-pid"));  // lists the known types
+  EXPECT_EQ(RunCli(Replace(kMeza, "units: deg\n", "")).first, 2);
+}
+
+TEST(SimulateCommand, MezaExampleConvergesAndWritesCsvAndJson) {
+  const std::string csv = ::testing::TempDir() + "/robocert_trace.csv";
+  const auto [code, message] = RunCli(kMeza, "--json --csv " + csv);
+  EXPECT_EQ(code, 0) << message;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,q1,q2,qd1,qd2,q_d1,q_d2,tau1,tau2");
+}
+
+}  // namespace
+}  // namespace robocert::analysis

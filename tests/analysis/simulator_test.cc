@@ -1,0 +1,292 @@
+#include "analysis/simulator.h"
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "analysis/metrics.h"
+#include "analysis/plant_dynamics.h"
+#include "analysis/task.h"
+#include "controllers/fuzzy_pid.h"
+#include "controllers/jacobian_transpose.h"
+#include "controllers/pd_gravity.h"
+#include "controllers/pid.h"
+#include "controllers/reyes_family.h"
+#include "controllers/reyes_switching.h"
+#include "models/forward_dynamics.h"
+#include "models/inertia.h"
+#include "tests/analysis/meza_gains.h"
+#include "tests/support/test_robots.h"
+
+namespace robocert::analysis {
+namespace {
+
+using controllers::PdGravity;
+using controllers::PdParameters;
+
+const Eigen::Vector2d kSetpoint(std::numbers::pi / 4, std::numbers::pi / 2);  // (45°, 90°)
+
+SimulatorOptions Ideal() {
+  SimulatorOptions o;
+  o.saturation = false;
+  o.abs_tolerance = 1e-10;
+  o.rel_tolerance = 1e-10;
+  o.output_period = 0.01;
+  return o;
+}
+
+TEST(PlantDynamics, AgreesWithModelsForwardDynamics) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (const auto& robot : {testing::CiceseArm(), testing::RandomChain(5, rng, 2)}) {
+    models::RobotModel<double> with_friction = robot;
+    for (auto& joint : with_friction.joints) {
+      joint.viscous_friction = 0.3;
+      joint.coulomb_friction = 0.2;
+    }
+    PlantDynamics plant(with_friction);
+    const int n = robot.dof();
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      const Eigen::VectorXd qd = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(n, [&] { return 5 * u(rng); });
+      Eigen::VectorXd qdd(n);
+      plant.Acceleration(q.data(), qd.data(), tau.data(), qdd.data());
+      const Eigen::VectorXd expected = models::ForwardDynamics(with_friction, q, qd, tau);
+      EXPECT_LT((qdd - expected).norm(), 1e-9 * (1 + expected.norm()));
+    }
+  }
+}
+
+TEST(Simulator, PdGravityConvergesFor50RandomGainPairs) {
+  const auto robot = testing::CiceseArm();
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> kp1(50, 500), kp2(5, 50), zeta(0.6, 1.5);
+  const Eigen::Matrix2d M = models::Inertia(robot, Eigen::VectorXd(kSetpoint));
+  for (int k = 0; k < 50; ++k) {
+    // Damping for a ratio ζ on each joint's diagonal inertia at the set-point.
+    const Eigen::Vector2d Kp(kp1(rng), kp2(rng));
+    const Eigen::Vector2d Kv(2 * zeta(rng) * std::sqrt(Kp[0] * M(0, 0)),
+                             2 * zeta(rng) * std::sqrt(Kp[1] * M(1, 1)));
+    const PdGravity pd({Kp, Kv}, robot, 2);
+    const Task task = SetpointTask(kSetpoint, 12.0, Eigen::Vector2d::Zero());
+    const SimulationTrace trace = Simulate(robot, pd, task, Ideal());
+    const Eigen::VectorXd e = kSetpoint - trace.q.col(trace.samples() - 1);
+    EXPECT_LT(e.cwiseAbs().maxCoeff(), 1e-6) << "Kp " << Kp.transpose() << " Kv " << Kv.transpose();
+  }
+}
+
+// V = ½ q̇ᵀ M(q) q̇ + U(q̃) along a trace, the Lyapunov function (5) of Reyes et al.
+template <typename Potential>
+void ExpectNonIncreasingLyapunov(const models::RobotModel<double>& robot, const SimulationTrace& trace,
+                                 const Potential& U, const std::string& name) {
+  double V_previous = std::numeric_limits<double>::infinity();
+  double V0 = 0.0;
+  for (int k = 0; k < trace.samples(); ++k) {
+    const Eigen::VectorXd q = trace.q.col(k), qd = trace.qd.col(k);
+    const double V = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + U(q);
+    if (k == 0) V0 = V;
+    // Integrator tolerance 1e-10 per step: allow 1e-7 of V(0) per sample.
+    EXPECT_LE(V, V_previous + 1e-7 * V0) << name << " at t = " << trace.t[k];
+    V_previous = V;
+  }
+  EXPECT_LT(V_previous, 1e-3 * V0) << name;
+}
+
+TEST(Simulator, ReyesLyapunovFunctionDoesNotIncreaseAlongPdFamilySimulations) {
+  const auto robot = testing::CiceseArm();
+  const Task task = SetpointTask(kSetpoint, 4.0, Eigen::Vector2d::Zero());
+  const Eigen::VectorXd q_d = kSetpoint;
+  {
+    const PdGravity law({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+    ExpectNonIncreasingLyapunov(robot, Simulate(robot, law, task, Ideal()),
+                                [&](const Eigen::VectorXd& q) { return law.Potential(q_d - q); },
+                                "pd-gravity");
+  }
+  for (auto shape : {controllers::ReyesShape::kTanh, controllers::ReyesShape::kSinh,
+                     controllers::ReyesShape::kAtan}) {
+    const controllers::ReyesFamily law({shape, Eigen::Vector2d(150, 15), Eigen::Vector2d(60, 4),
+                                        Eigen::Vector2d(2, 2), Eigen::Vector2d(1, 1)},
+                                       robot, 2);
+    ExpectNonIncreasingLyapunov(robot, Simulate(robot, law, task, Ideal()),
+                                [&](const Eigen::VectorXd& q) { return law.Potential(q_d - q); },
+                                law.Name());
+  }
+  {
+    const controllers::ReyesSwitching law({Eigen::Vector2d(150, 15), Eigen::Vector2d(40, 2),
+                                           Eigen::Vector2d(2, 2), Eigen::Vector2d(100, 10)},
+                                          robot, 2);
+    ExpectNonIncreasingLyapunov(robot, Simulate(robot, law, task, Ideal()),
+                                [&](const Eigen::VectorXd& q) { return law.Potential(q_d - q); },
+                                law.Name());
+  }
+  {
+    controllers::JacobianTransposeParameters p;
+    p.Kp = Eigen::Vector3d(400, 400, 400);
+    p.lambda = Eigen::Vector3d(4, 4, 4);
+    p.Kv = Eigen::Vector2d(40, 2);
+    p.lambda_v = Eigen::Vector2d(1, 1);
+    const controllers::JacobianTranspose law(p, robot, true);
+    ExpectNonIncreasingLyapunov(robot, Simulate(robot, law, task, Ideal()),
+                                [&](const Eigen::VectorXd& q) { return law.Potential(q, q_d); },
+                                law.Name());
+  }
+}
+
+TEST(Simulator, LinearPidRemovesTheSteadyStateErrorPdWithoutGravityLeaves) {
+  const auto robot = testing::CiceseArm();
+  const Task task = SetpointTask(kSetpoint, 15.0, Eigen::Vector2d::Zero());
+  const controllers::PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(60, 3)},
+                                  std::nullopt, 2);
+  const controllers::Pid pid({Eigen::Vector2d(300, 30), Eigen::Vector2d(200, 20),
+                              Eigen::Vector2d(60, 3), controllers::PidForm::kErrorDerivative},
+                             std::nullopt, 2);
+  const SimulationTrace a = Simulate(robot, pd, task, Ideal());
+  const SimulationTrace b = Simulate(robot, pid, task, Ideal());
+  const Eigen::VectorXd e_pd = kSetpoint - a.q.col(a.samples() - 1);
+  const Eigen::VectorXd e_pid = kSetpoint - b.q.col(b.samples() - 1);
+  // PD alone settles where Kp q̃ = g(q): about 0.1 rad off on joint 1.
+  EXPECT_GT(e_pd.cwiseAbs().maxCoeff(), 0.05);
+  EXPECT_LT(e_pid.cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Simulator, MezaTaskWithThePapersFuzzyGainsStaysInsideTheTorqueLimits) {
+  const auto robot = testing::CiceseArm();
+  const controllers::FuzzyPid fuzzy(testing::MezaFuzzyPid(), 2);
+  const controllers::Pid classical(testing::MezaClassicalPid(), std::nullopt, 2);
+  SimulatorOptions options;
+  options.control_period = 1e-3;
+  const Task task = MezaTask();
+  const SimulationTrace a = Simulate(robot, fuzzy, task, options);
+  const SimulationTrace b = Simulate(robot, classical, task, options);
+  // The commanded torque itself stays inside 200 and 15 N·m: saturation never acts.
+  EXPECT_LT(a.tau_cmd.row(0).cwiseAbs().maxCoeff(), 200.0);
+  EXPECT_LT(a.tau_cmd.row(1).cwiseAbs().maxCoeff(), 15.0);
+  // The classical PID with the middle gains asks for more than the actuators give.
+  EXPECT_GT(b.tau_cmd.row(0).cwiseAbs().maxCoeff(), 200.0);
+  const SimulationMetrics ma = ComputeMetrics(a, task), mb = ComputeMetrics(b, task);
+  EXPECT_TRUE(ma.converged);
+  for (const StepMetrics& s : ma.steps) EXPECT_EQ(s.time_in_saturation, 0.0);
+  std::cout << "Meza task, L2 = RMS error over 6 s [rad]:\n  fuzzy     joint 1 " << ma.l2[0]
+            << ", joint 2 " << ma.l2[1] << ", ||e|| " << ma.l2_norm << "; max |tau| "
+            << ma.max_abs_torque.transpose() << " N·m\n  classical joint 1 " << mb.l2[0]
+            << ", joint 2 " << mb.l2[1] << ", ||e|| " << mb.l2_norm << "; max |tau| "
+            << mb.max_abs_torque.transpose() << " N·m (saturated)\n";
+  ::testing::Test::RecordProperty("fuzzy_l2_norm", std::to_string(ma.l2_norm));
+  ::testing::Test::RecordProperty("classical_l2_norm", std::to_string(mb.l2_norm));
+}
+
+TEST(Simulator, SampledAt1msMatchesContinuousWithin3mrad) {
+  const auto robot = testing::CiceseArm();
+  const controllers::FuzzyPid fuzzy(testing::MezaFuzzyPid(), 2);
+  const Task task = MezaTask();
+  SimulatorOptions continuous;
+  continuous.output_period = 1e-3;
+  SimulatorOptions sampled = continuous;
+  sampled.control_period = 1e-3;
+  const SimulationTrace c = Simulate(robot, fuzzy, task, continuous);
+  const SimulationTrace s = Simulate(robot, fuzzy, task, sampled);
+  ASSERT_EQ(c.samples(), s.samples());
+  EXPECT_LT((c.t - s.t).cwiseAbs().maxCoeff(), 1e-12);
+  const double max_dq = (c.q - s.q).cwiseAbs().maxCoeff();
+  // Zero-order hold delays the torque by T/2 on average, and the integrals are summed by
+  // forward Euler: |Δq| ≲ (T/2)·max|q̇| ≈ 2e-3 rad. Tolerance: 3e-3 rad (0.17°) anywhere on the
+  // 6 s task, and the L2 error within 0.2 %.
+  EXPECT_LT(max_dq, 3e-3);
+  std::cout << "max |q_sampled - q_continuous| = " << max_dq << " rad\n";
+  const SimulationMetrics mc = ComputeMetrics(c, task), ms = ComputeMetrics(s, task);
+  EXPECT_NEAR(mc.l2_norm, ms.l2_norm, 2e-3 * mc.l2_norm);
+}
+
+TEST(Simulator, Rk4AndDopri5Agree) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  const Task task = SetpointTask(kSetpoint, 2.0, Eigen::Vector2d::Zero());
+  SimulatorOptions a;
+  a.control_period = 1e-3;
+  SimulatorOptions b = a;
+  b.integrator = Integrator::kRk4;
+  b.rk4_step = 1e-3;
+  const SimulationTrace ta = Simulate(robot, pd, task, a), tb = Simulate(robot, pd, task, b);
+  EXPECT_LT((ta.q - tb.q).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(Simulator, SaturationClipsToTheEffortLimits) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(3000, 300), Eigen::Vector2d(100, 10)}, robot, 2);
+  const Task task = SetpointTask(kSetpoint, 1.0, Eigen::Vector2d::Zero());
+  SimulatorOptions options;
+  options.control_period = 1e-3;
+  const SimulationTrace trace = Simulate(robot, pd, task, options);
+  EXPECT_EQ(trace.tau.row(0).cwiseAbs().maxCoeff(), 200.0);
+  EXPECT_EQ(trace.tau.row(1).cwiseAbs().maxCoeff(), 15.0);
+  EXPECT_GT(trace.tau_cmd.row(0).cwiseAbs().maxCoeff(), 200.0);
+  EXPECT_GT(ComputeMetrics(trace, task).steps[0].time_in_saturation, 0.0);
+}
+
+TEST(Simulator, EstimatedVelocitiesAndEncoderQuantizationStillConverge) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  const Task task = SetpointTask(kSetpoint, 3.0, Eigen::Vector2d::Zero());
+  SimulatorOptions exact;
+  exact.control_period = 1e-3;
+  const SimulationMetrics reference = ComputeMetrics(Simulate(robot, pd, task, exact), task);
+  for (auto type : {VelocityEstimatorType::kBackwardDifference,
+                    VelocityEstimatorType::kUnitGainFilter, VelocityEstimatorType::kFilter}) {
+    SimulatorOptions o = exact;
+    o.velocity.type = type;  // the filters: Li–Yu's pole a = 30 (kFilter: 18 s/(s + 30))
+    o.encoder_counts = 1024000;  // Reyes et al., Table 1
+    const SimulationTrace trace = Simulate(robot, pd, task, o);
+    const SimulationMetrics m = ComputeMetrics(trace, task);
+    EXPECT_TRUE(m.converged) << ToString(type);
+    std::cout << ToString(type) << ": L2 " << m.l2_norm << " rad (exact velocity: "
+              << reference.l2_norm << ")\n";
+    if (type == VelocityEstimatorType::kBackwardDifference) {
+      EXPECT_NEAR(m.l2_norm, reference.l2_norm, 1e-3 * reference.l2_norm);
+    }
+  }
+}
+
+TEST(SampledVelocityEstimator, FilterHasDcGainBOverA) {
+  VelocityEstimatorOptions li_yu;
+  li_yu.type = VelocityEstimatorType::kFilter;  // 18 s/(s + 30)
+  SampledVelocityEstimator filter(li_yu, 1e-3);
+  VelocityEstimatorOptions unit = li_yu;
+  unit.type = VelocityEstimatorType::kUnitGainFilter;  // 30 s/(s + 30)
+  SampledVelocityEstimator unit_filter(unit, 1e-3);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  filter.Reset(zero);
+  unit_filter.Reset(zero);
+  Eigen::VectorXd v, w;
+  for (int k = 0; k <= 2000; ++k) {  // a ramp q = t for 2 s
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, k * 1e-3);
+    v = filter.Estimate(q, zero);
+    w = unit_filter.Estimate(q, zero);
+  }
+  EXPECT_NEAR(v[0], 0.6, 2e-2);  // ZOH discretisation: within (1 + aT/2) of b/a
+  EXPECT_NEAR(w[0], 1.0, 2e-2);
+}
+
+TEST(Simulator, PayloadOnThePlantLeavesAnErrorThatPdWithTheNominalModelCannotRemove) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  const Task task = SetpointTask(kSetpoint, 6.0, Eigen::Vector2d::Zero());
+  SimulatorOptions options = Ideal();
+  options.plant.payload_mass = 1.0;
+  const SimulationTrace trace = Simulate(robot, pd, task, options);
+  const Eigen::VectorXd e = kSetpoint - trace.q.col(trace.samples() - 1);
+  EXPECT_GT(e.cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(Simulator, RejectsBackwardDifferenceInContinuousTime) {
+  SimulatorOptions o;
+  o.velocity.type = VelocityEstimatorType::kBackwardDifference;
+  EXPECT_THAT(Validate(o, 2), ::testing::HasSubstr("simulation.velocity_estimator.type"));
+}
+
+}  // namespace
+}  // namespace robocert::analysis
