@@ -1,0 +1,217 @@
+#include "proofs/meza_proposition1.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "models/scalars.h"
+
+namespace robocert::proofs {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+Interval Of(const analysis::Enclosure& e) { return Interval(e.lower, e.upper); }
+Range ToRange(const Interval& x) { return {x.lower(), x.upper()}; }
+Range Exactly(double x) { return {x, x}; }
+
+std::string JointName(int i) { return "joint " + std::to_string(i + 1); }
+
+// k / (k_pl − Σ_j max|∂g_i/∂q_j|): the lower side of (11) with k = k_iu (sound) or k_il
+// (literal). Empty when the denominator may be ≤ 0, i.e. when (10) does not hold.
+std::optional<Interval> AlphaLowerSide(double k, const MezaJointGains& gains,
+                                       const analysis::Enclosure& gravity_row_sum) {
+  const Interval denominator = Interval(gains.kp.lower) - Of(gravity_row_sum);
+  if (denominator.lower() <= 0.0) return std::nullopt;
+  return Interval(k) / denominator;
+}
+
+// k_vl / Σ_j max|M_ij|, scaled by ρ for (12): the upper side of α.
+Interval AlphaUpperSide(double kv, const analysis::Enclosure& inertia_row_sum) {
+  return Interval(kv) / Of(inertia_row_sum);
+}
+
+struct Sides {
+  std::vector<std::optional<Interval>> lower_sound, lower_literal;
+  std::vector<Interval> upper;
+};
+
+Sides AlphaSides(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds) {
+  Sides sides;
+  for (size_t i = 0; i < gains.size(); ++i) {
+    sides.lower_sound.push_back(
+        AlphaLowerSide(gains[i].ki.upper, gains[i], bounds.gravity_jacobian_row_sum[i]));
+    sides.lower_literal.push_back(
+        AlphaLowerSide(gains[i].ki.lower, gains[i], bounds.gravity_jacobian_row_sum[i]));
+    sides.upper.push_back(AlphaUpperSide(gains[i].kv.lower, bounds.inertia_row_sum[i]));
+  }
+  return sides;
+}
+
+// The α guaranteed to satisfy (11) at every joint: above every lower side's upper end, below
+// every upper side's lower end. Empty if some lower side is undefined.
+AlphaInterval Intersect(const std::vector<std::optional<Interval>>& lower,
+                        const std::vector<Interval>& upper) {
+  AlphaInterval alpha{0.0, kInfinity};
+  for (const auto& side : lower) alpha.lower = side ? std::max(alpha.lower, side->upper()) : kInfinity;
+  for (const auto& side : upper) alpha.upper = std::min(alpha.upper, side.lower());
+  return alpha;
+}
+
+Obligation Positive(std::string id, std::string equation, int joint, std::string statement,
+                    double value) {
+  Obligation o;
+  o.id = std::move(id);
+  o.equation = std::move(equation);
+  o.joint = joint;
+  o.statement = std::move(statement);
+  o.lhs = Exactly(value);
+  o.rhs = Exactly(0.0);
+  return Decide(o);
+}
+
+void AddAssumptions(const std::vector<MezaJointGains>& gains, std::vector<Obligation>& out) {
+  for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
+    const MezaJointGains& g = gains[i];
+    out.push_back(Positive("meza.assumption_1.kp", "Assumption 1", i,
+                           "k_pl > 0: the proportional gain is bounded below by a positive constant",
+                           g.kp.lower));
+    out.push_back(Positive("meza.assumption_1.kv", "Assumption 1", i,
+                           "k_vl > 0: the derivative gain is bounded below by a positive constant",
+                           g.kv.lower));
+    out.push_back(Positive("meza.assumption_1.ki", "Assumption 1", i,
+                           "k_il > 0: the integral gain is bounded below by a positive constant",
+                           g.ki.lower));
+    Obligation eps = Positive("meza.assumption_2", "Assumption 2", i,
+                              "ε_i > 0: K_i(ω) is constant near ω = 0 (first breakpoint p1 of the "
+                              "k_i tuner)",
+                              g.ki_constant_radius);
+    if (eps.status != Status::kHolds)
+      eps.message = "p1 = 0 in the k_i tuner: the closed loop (7) is not autonomous near ω = 0";
+    out.push_back(eps);
+  }
+}
+
+void AddCondition10(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
+                    std::vector<Obligation>& out) {
+  for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
+    Obligation o;
+    o.id = "meza.condition_10";
+    o.equation = "(10)";
+    o.joint = i;
+    o.statement = "k_pl,i > Σ_j max_q |∂g_i/∂q_j| (a sum of maxima over joint space)";
+    o.lhs = Exactly(gains[i].kp.lower);
+    o.rhs = {bounds.gravity_jacobian_row_sum[i].lower, bounds.gravity_jacobian_row_sum[i].upper};
+    o.uses = {"gravity_jacobian_row_sum[" + std::to_string(i) + "]"};
+    o = Decide(o);
+    if (o.status == Status::kFails)
+      o.message = JointName(i) + ": the smallest proportional gain does not dominate gravity's slope";
+    out.push_back(o);
+  }
+}
+
+void AddCondition11(const std::vector<MezaJointGains>& gains, const Sides& sides, double alpha,
+                    std::vector<Obligation>& out) {
+  for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
+    const std::string row = std::to_string(i);
+    Obligation upper;
+    upper.id = "meza.condition_11.upper";
+    upper.equation = "(11)";
+    upper.joint = i;
+    upper.statement = "k_vl,i / Σ_j max_q |M_ij| > α";
+    upper.lhs = ToRange(sides.upper[i]);
+    upper.rhs = Exactly(alpha);
+    upper.uses = {"inertia_row_sum[" + row + "]"};
+    out.push_back(Decide(upper));
+    for (const bool sound : {true, false}) {
+      Obligation lower;
+      lower.id = "meza.condition_11.lower";
+      lower.equation = "(11)";
+      lower.joint = i;
+      lower.reading = sound ? "sound" : "literal";
+      lower.decides = sound;
+      lower.statement = sound ? "α > k_iu,i / (k_pl,i − Σ_j max_q |∂g_i/∂q_j|): K'_p > 0 needs the "
+                                "largest integral gain"
+                              : "α > k_il,i / (k_pl,i − Σ_j max_q |∂g_i/∂q_j|), as printed";
+      lower.lhs = Exactly(alpha);
+      lower.uses = {"gravity_jacobian_row_sum[" + row + "]"};
+      const auto& side = sound ? sides.lower_sound[i] : sides.lower_literal[i];
+      if (side) {
+        lower.rhs = ToRange(*side);
+        lower = Decide(lower);
+      } else {
+        lower.rhs = {kInfinity, kInfinity};
+        lower.status = Status::kFails;
+        lower.margin = -kInfinity;
+        lower.message = "(10) does not hold provably, so no α satisfies the lower side of (11)";
+      }
+      out.push_back(lower);
+    }
+  }
+}
+
+void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
+                         const MezaOptions& options, double alpha, MezaResult& result) {
+  double kv_rho_min = kInfinity;
+  for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
+    Obligation o;
+    o.id = "meza.condition_12";
+    o.equation = "(12)";
+    o.joint = i;
+    o.statement = "k_vρl,i / Σ_j max_q |M_ij| > α, with K_vρ = ρ K_v (ρ = " +
+                  std::to_string(options.kv_rho) + ")";
+    o.lhs = ToRange(AlphaUpperSide(options.kv_rho * gains[i].kv.lower, bounds.inertia_row_sum[i]));
+    o.rhs = Exactly(alpha);
+    o.uses = {"inertia_row_sum[" + std::to_string(i) + "]"};
+    result.obligations.push_back(Decide(o));
+    kv_rho_min = std::min(kv_rho_min, options.kv_rho * gains[i].kv.lower);
+  }
+  // (14), left side: η < λ_m{K_vρl} / (k_c α); its right side is the lower side of (11).
+  const Interval eta = Interval(kv_rho_min) / (Of(bounds.coriolis_constant) * Interval(alpha));
+  Obligation o;
+  o.id = "meza.condition_14";
+  o.equation = "(14)";
+  o.statement = "the ball D of radius η < λ_m{K_vρl} / (k_c α) is not empty";
+  o.lhs = ToRange(eta);
+  o.rhs = Exactly(0.0);
+  o.uses = {"coriolis_constant"};
+  result.obligations.push_back(Decide(o));
+  result.eta = eta.lower();
+}
+
+}  // namespace
+
+MezaResult CheckMezaProposition1(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
+                                 const MezaOptions& options) {
+  if (bounds.gravity_jacobian_row_sum.size() != gains.size() ||
+      bounds.inertia_row_sum.size() != gains.size())
+    throw std::invalid_argument("CheckMezaProposition1: one gain set and one bound per joint");
+  UpwardRounding upward;
+  MezaResult result;
+  const Sides sides = AlphaSides(gains, bounds);
+  result.alpha_sound = Intersect(sides.lower_sound, sides.upper);
+  result.alpha_literal = Intersect(sides.lower_literal, sides.upper);
+  if (options.alpha) {
+    result.alpha = *options.alpha;
+    result.alpha_choice = "given";
+  } else if (!result.alpha_sound.empty()) {
+    // The middle of the interval on a log scale: as far from both ends as ratios go.
+    result.alpha = std::sqrt(result.alpha_sound.lower * result.alpha_sound.upper);
+    result.alpha_choice = "geometric midpoint of the sound interval";
+  } else {
+    result.alpha = std::isfinite(result.alpha_sound.lower) ? result.alpha_sound.lower : 1.0;
+    result.alpha_choice = "no feasible α: evaluated at the sound lower end";
+  }
+  result.epsilon = kInfinity;
+  for (const MezaJointGains& g : gains) result.epsilon = std::min(result.epsilon, g.ki_constant_radius);
+
+  AddAssumptions(gains, result.obligations);
+  AddCondition10(gains, bounds, result.obligations);
+  AddCondition11(gains, sides, result.alpha, result.obligations);
+  AddCondition12And14(gains, bounds, options, result.alpha, result);
+  result.status = Combine(result.obligations);
+  return result;
+}
+
+}  // namespace robocert::proofs

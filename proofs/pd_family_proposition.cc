@@ -1,0 +1,153 @@
+#include "proofs/pd_family_proposition.h"
+
+#include <cmath>
+#include <limits>
+
+#include "models/scalars.h"
+
+namespace robocert::proofs {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+Obligation Make(std::string id, std::string equation, int joint, std::string statement, Range lhs,
+                Range rhs, std::vector<std::string> uses = {}) {
+  Obligation o;
+  o.id = std::move(id);
+  o.equation = std::move(equation);
+  o.joint = joint;
+  o.statement = std::move(statement);
+  o.lhs = lhs;
+  o.rhs = rhs;
+  o.uses = std::move(uses);
+  return Decide(o);
+}
+
+Range Exactly(double x) { return {x, x}; }
+
+// f⁻¹(y) for y in [0, sup f): the largest |x| with |f(x)| ≤ y.
+double InverseShape(PdShape shape, double y) {
+  switch (shape) {
+    case PdShape::kLinear:
+      return y;
+    case PdShape::kTanh:
+      return y < 1.0 ? std::atanh(y) : kInfinity;
+    case PdShape::kSinh:
+      return std::asinh(y);
+    case PdShape::kAtan:
+      return y < M_PI / 2 ? std::tan(y) : kInfinity;
+  }
+  return kInfinity;
+}
+
+void AddGainConditions(const PdFamilyLaw& law, std::vector<Obligation>& out) {
+  for (int i = 0; i < law.Kp.size(); ++i) {
+    out.push_back(Make("reyes.kp_diagonal_positive", "(3)", i,
+                       "K_p is diagonal with k_pi > 0, so U(K_p, q̃) = Σ k_pi F(λ_i q̃_i)/λ_i is "
+                       "positive definite and radially unbounded",
+                       Exactly(law.Kp[i]), Exactly(0.0)));
+  }
+  const double kv_min = law.Kv.size() ? law.Kv.minCoeff() : 0.0;
+  out.push_back(Make("reyes.kv_positive_definite", "(3)", -1,
+                     "λ_min(K_v) > 0; with K_v diagonal and f odd and increasing, f_v is "
+                     "dissipative: q̇ᵀ K_v f(Λ q̇) > 0 for q̇ ≠ 0",
+                     Exactly(kv_min), Exactly(0.0)));
+}
+
+void AddGravityCompensation(const PdFamilyLaw& law, const PdFamilyBounds& bounds,
+                            PdFamilyResult& result) {
+  Obligation exact = Make("reyes.exact_gravity_compensation", "(3)", -1,
+                          "the compensation ĝ(q) equals the plant's g(q)",
+                          Exactly(law.exact_gravity ? 1.0 : 0.0), Exactly(0.5));
+  if (!law.exact_gravity) {
+    exact.message =
+        "ĝ differs from g: global asymptotic stability of q_d is not implied; the steady-state "
+        "error is bounded instead";
+    if (bounds.gravity_error_abs_max.size() == static_cast<size_t>(law.Kp.size())) {
+      // At an equilibrium K_p f(Λ q̃) = g(q) − ĝ(q), so |f(λ_i q̃_i)| ≤ max|g_i − ĝ_i| / k_pi.
+      Eigen::VectorXd bound(law.Kp.size());
+      for (int i = 0; i < law.Kp.size(); ++i) {
+        const double y = bounds.gravity_error_abs_max[i].upper / law.Kp[i];
+        bound[i] = InverseShape(law.shape, y) / law.lambda[i];
+      }
+      result.steady_state_error_bound = bound;
+    }
+  }
+  result.obligations.push_back(exact);
+}
+
+void AddUniqueEquilibrium(const PdFamilyLaw& law, const PdFamilyBounds& bounds,
+                          PdFamilyResult& result) {
+  const double kp_min = law.Kp.minCoeff();
+  Obligation o = Make("pd.unique_equilibrium", "λ_min(K_p) > k_g", -1,
+                      "λ_min(K_p) > k_g = max_q ‖∂g/∂q‖₂: q̃ ↦ K_p⁻¹ g(q_d − q̃) is a "
+                      "contraction, so the equilibrium is unique",
+                      Exactly(kp_min), {bounds.gravity_lipschitz.lower, bounds.gravity_lipschitz.upper},
+                      {"gravity_lipschitz"});
+  result.obligations.push_back(o);
+  if (o.status == Status::kHolds) {
+    // K_p q̃ = g(q_d) + (g(q) − g(q_d)) gives λ_min ‖q̃‖ ≤ max‖g‖ + k_g ‖q̃‖.
+    double g_norm_sq = 0.0;
+    for (const auto& e : bounds.gravity_abs_max) g_norm_sq += e.upper * e.upper;
+    UpwardRounding upward;
+    const Interval bound = Interval(std::sqrt(g_norm_sq)) /
+                           (Interval(kp_min) - Interval(bounds.gravity_lipschitz.upper));
+    result.steady_state_error_bound = Eigen::VectorXd::Constant(law.Kp.size(), bound.upper());
+  }
+}
+
+void AddTorqueLimits(const PdFamilyLaw& law, const PdFamilyBounds& bounds, PdFamilyResult& result) {
+  const double sup_f = ShapeSupremum(law.shape);
+  for (int i = 0; i < law.Kp.size(); ++i) {
+    const bool have_gravity = bounds.gravity_abs_max.size() == static_cast<size_t>(law.Kp.size());
+    UpwardRounding upward;
+    Interval bound = (Interval(law.Kp[i]) + Interval(law.Kv[i])) * Interval(sup_f);
+    if (law.gravity_compensation && have_gravity)
+      bound = bound + Interval(bounds.gravity_abs_max[i].lower, bounds.gravity_abs_max[i].upper);
+    Obligation o = Make("reyes.torque_within_limits", "|τ_i| ≤ τ_max,i", i,
+                        "(k_pi + k_vi) sup|f| + max_q |g_i(q)| < τ_max,i: the law never saturates",
+                        Exactly(bounds.effort_limits[i]), {bound.lower(), bound.upper()},
+                        {"gravity_abs_max[" + std::to_string(i) + "]"});
+    o.decides = false;
+    if (o.status != Status::kHolds)
+      o.message = std::isfinite(sup_f)
+                      ? "the torque bound exceeds the actuator limit: the law may saturate, and "
+                        "global asymptotic stability is proven for the unsaturated loop only"
+                      : "the law's torque is unbounded: it saturates for large errors";
+    result.obligations.push_back(o);
+  }
+}
+
+}  // namespace
+
+double ShapeSupremum(PdShape shape) {
+  switch (shape) {
+    case PdShape::kTanh:
+      return 1.0;
+    case PdShape::kAtan:
+      return M_PI / 2;
+    case PdShape::kLinear:
+    case PdShape::kSinh:
+      return kInfinity;
+  }
+  return kInfinity;
+}
+
+PdFamilyResult CheckPdFamily(const PdFamilyLaw& law, const PdFamilyBounds& bounds) {
+  PdFamilyResult result;
+  AddGainConditions(law, result.obligations);
+  if (law.gravity_compensation) {
+    result.theorem = law.shape == PdShape::kLinear
+                         ? "Takegaki–Arimoto: PD with gravity compensation (Reyes et al., Remark I)"
+                         : "Reyes et al., Proposition (family of PD-type controllers)";
+    AddGravityCompensation(law, bounds, result);
+  } else {
+    result.theorem = "PD without gravity compensation: unique equilibrium and error bound";
+    AddUniqueEquilibrium(law, bounds, result);
+  }
+  AddTorqueLimits(law, bounds, result);
+  result.status = Combine(result.obligations);
+  return result;
+}
+
+}  // namespace robocert::proofs

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Reyes, Cid, Mendoza & Bonilla, "A new family of controllers for position control of robot
+/// manipulators", Proposition: τ = ∇U(K_p, q̃) − f_v(K_v, q̇) + g(q) (eq. (3)) is globally
+/// asymptotically stable when K_p is diagonal positive, K_v positive definite, U(K_p, ·)
+/// positive definite and radially unbounded, f_v dissipative (q̇ᵀ f_v(q̇) > 0) and the gravity
+/// compensation exact. PD with gravity compensation (Takegaki–Arimoto, their Remark I) is the
+/// linear member. PD without gravity compensation has a unique equilibrium when
+/// λ_min(K_p) > k_g, with a bounded steady-state error.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/enclosure.h"
+#include "proofs/obligation.h"
+
+namespace robocert::proofs {
+
+/// The shape f in ∇U = K_p f(Λ q̃) and f_v = K_v f(Λ_v q̇).
+enum class PdShape { kLinear, kTanh, kSinh, kAtan };
+
+struct PdFamilyLaw {
+  PdShape shape{PdShape::kLinear};
+  Eigen::VectorXd Kp;      ///< diagonal of K_p (for a shaped law, the torque scale) [N·m/rad or N·m]
+  Eigen::VectorXd Kv;      ///< diagonal of K_v [N·m·s/rad or N·m]
+  Eigen::VectorXd lambda;  ///< Λ inside f [1/rad]; ones for the linear law
+  bool gravity_compensation{true};
+  bool exact_gravity{true};  ///< ĝ is the plant's own g (the same model)
+};
+
+/// The joint-space constants and limits the checks use.
+struct PdFamilyBounds {
+  std::vector<analysis::Enclosure> gravity_abs_max;  ///< max_q |g_i(q)| [N·m]
+  analysis::Enclosure gravity_lipschitz;             ///< k_g = max_q ‖∂g/∂q‖₂ [N·m/rad]
+  /// max_q |g_i(q) − ĝ_i(q)| [N·m], when ĝ differs from g and the bound is known.
+  std::vector<analysis::Enclosure> gravity_error_abs_max;
+  Eigen::VectorXd effort_limits;  ///< actuator limits [N·m]; +∞ when unlimited
+};
+
+struct PdFamilyResult {
+  std::vector<Obligation> obligations;
+  Status status{Status::kInconclusive};
+  std::string theorem;  ///< which result was applied
+  /// A guaranteed bound on the steady-state error |q̃_i| [rad] when global asymptotic stability
+  /// of q_d is not implied (no or inexact gravity compensation); empty otherwise or unknown.
+  std::optional<Eigen::VectorXd> steady_state_error_bound;
+};
+
+/// sup_x |f(x)|: 1 for tanh, π/2 for arctan, +∞ for the linear law and sinh.
+double ShapeSupremum(PdShape shape);
+
+/// Evaluates the Proposition (or, without gravity compensation, the PD equilibrium result).
+/// Torque-limit checks are reported beside it: they do not decide global asymptotic stability
+/// of the unsaturated loop, but a saturated law whose bound is within the limits is certified
+/// never to saturate.
+PdFamilyResult CheckPdFamily(const PdFamilyLaw& law, const PdFamilyBounds& bounds);
+
+}  // namespace robocert::proofs
