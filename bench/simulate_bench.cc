@@ -12,6 +12,7 @@
 #include "controllers/fuzzy_pid.h"
 #include "controllers/pd_gravity.h"
 #include "models/catalog.h"
+#include "models/inertia.h"
 #include "tests/analysis/meza_gains.h"
 
 namespace {
@@ -53,8 +54,9 @@ void BM_Iiwa14HoldPose(benchmark::State& state) {
   const int n = robot.dof();
   Eigen::VectorXd q(n);
   for (int i = 0; i < n; ++i) q[i] = (i % 2 == 0 ? 0.3 : 0.8);  // arm held away from vertical
-  controllers::PdParameters gains{Eigen::VectorXd::Constant(n, 200.0),
-                                  Eigen::VectorXd::Constant(n, 20.0)};
+  // Gains for a 20 rad/s, critically damped response of each joint's diagonal inertia.
+  const Eigen::VectorXd m = models::Inertia(robot, q).diagonal();
+  controllers::PdParameters gains{400.0 * m, 40.0 * m};
   const controllers::PdGravity controller(gains, robot, n);
   Run(state, robot, controller, analysis::SetpointTask(q, 2.0, q),
       Sampled(static_cast<analysis::Integrator>(state.range(0))));
