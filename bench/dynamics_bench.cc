@@ -3,7 +3,7 @@
 // After the runs it prints the ratio ours/KDL of each pair in CPU time (robust on a shared
 // machine; the median when run with --benchmark_repetitions): below 1 means we are faster.
 // C(q, q̇) q̇ is timed three ways: the Christoffel matrix times q̇, bias torques minus gravity,
-// and the bias torques of the robot with gravity set to zero (one Newton–Euler pass).
+// and CoriolisTorques (one Newton–Euler pass without gravity).
 //
 // Both sides see the same robot: iiwa14 from the catalog's iiwa14.urdf text (kdl_parser for
 // KDL, our URDF loader for us), and the CICESE arm from the URDF below, which tests/models/
@@ -137,13 +137,11 @@ void RegisterPairs(const Subject* s) {
       k = (k + 1) % kStates;
     }
   });
-  // One Newton–Euler pass: with zero gravity and q̈ = 0, the bias torques are C(q, q̇) q̇.
-  benchmark::RegisterBenchmark(("BiasZeroGravity" + r + "/ours").c_str(), [s](benchmark::State& state) {
-    RobotModel<double> weightless = s->robot;
-    weightless.gravity.setZero();
+  // One Newton–Euler pass without gravity and acceleration: C(q, q̇) q̇.
+  benchmark::RegisterBenchmark(("CoriolisTorques" + r + "/ours").c_str(), [s](benchmark::State& state) {
     int k = 0;
     for (auto _ : state) {
-      benchmark::DoNotOptimize(BiasTorques(weightless, s->q[k], s->qd[k]));
+      benchmark::DoNotOptimize(CoriolisTorques(s->robot, s->q[k], s->qd[k]));
       k = (k + 1) % kStates;
     }
   });
@@ -197,7 +195,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
         {"Inertia", "Inertia"},
         {"CoriolisTimesQd", "CoriolisTimesQd"},
         {"BiasMinusGravity", "CoriolisTimesQd"},
-        {"BiasZeroGravity", "CoriolisTimesQd"},
+        {"CoriolisTorques", "CoriolisTimesQd"},
         {"Gravity", "Gravity"}};
     for (const std::string& robot : robots) {
       for (const auto& [ours, kdl] : pairs) {

@@ -7,7 +7,8 @@ namespace robocert::models {
 #define ROBOCERT_INSTANTIATE_RNEA(T)                                                     \
   template VectorX<T> InverseDynamics(const RobotModel<T>&, const VectorX<T>&,           \
                                       const VectorX<T>&, const VectorX<T>&);             \
-  template VectorX<T> BiasTorques(const RobotModel<T>&, const VectorX<T>&, const VectorX<T>&);
+  template VectorX<T> BiasTorques(const RobotModel<T>&, const VectorX<T>&, const VectorX<T>&); \
+  template VectorX<T> CoriolisTorques(const RobotModel<T>&, const VectorX<T>&, const VectorX<T>&);
 ROBOCERT_FOR_EACH_SCALAR(ROBOCERT_INSTANTIATE_RNEA)
 #undef ROBOCERT_INSTANTIATE_RNEA
 

@@ -13,6 +13,11 @@ template <typename T>
 VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd,
                            const VectorX<T>& qdd);
 
+/// C(q, q̇) q̇: the Coriolis and centripetal torques by one Newton–Euler pass without gravity
+/// and acceleration, O(n) (equal to Coriolis(robot, q, q̇) * q̇, which is O(n³)) [N·m].
+template <typename T>
+VectorX<T> CoriolisTorques(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd);
+
 /// C(q, q̇) q̇ + g(q): inverse dynamics at zero acceleration [N·m].
 template <typename T>
 VectorX<T> BiasTorques(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd);

@@ -11,9 +11,13 @@
 
 namespace robocert::models {
 
+namespace internal {
+
+// Recursive Newton–Euler in the base frame, with the base accelerating at (0, base_linear):
+// −g⃗ for the full inverse dynamics, zero to leave gravity out.
 template <typename T>
-VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd,
-                           const VectorX<T>& qdd) {
+VectorX<T> NewtonEuler(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd,
+                       const VectorX<T>* qdd, const Vector3<T>& base_linear) {
   using namespace spatial;
   const int n = robot.dof();
   const ChainKinematics<T> fk = ForwardKinematics(robot, q);
@@ -21,14 +25,14 @@ VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, cons
   std::vector<Force<T>> f;
   S.reserve(n);
   f.reserve(n);
-  // Gravity enters as an upward acceleration of the base: a_0 = (0, −g⃗).
   Motion<T> v{Vector3<T>::Zero(), Vector3<T>::Zero()};
-  Motion<T> a{Vector3<T>::Zero(), -robot.gravity};
+  Motion<T> a{Vector3<T>::Zero(), base_linear};
   for (int i = 0; i < n; ++i) {
     S.push_back(JointMotion(robot, fk, i));
     const Motion<T> vJ = S[i] * qd[i];
     v = v + vJ;
-    a = a + S[i] * qdd[i] + Cross(v, vJ);
+    a = a + Cross(v, vJ);
+    if (qdd) a = a + S[i] * (*qdd)[i];
     const SpatialInertia<T> I = LinkInertia(robot, fk, i);
     f.push_back(Apply(I, a) + Cross(v, Apply(I, v)));
   }
@@ -40,10 +44,23 @@ VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, cons
   return tau;
 }
 
+}  // namespace internal
+
+template <typename T>
+VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd,
+                           const VectorX<T>& qdd) {
+  // Gravity enters as an upward acceleration of the base: a_0 = (0, −g⃗).
+  return internal::NewtonEuler<T>(robot, q, qd, &qdd, Vector3<T>(-robot.gravity));
+}
+
+template <typename T>
+VectorX<T> CoriolisTorques(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd) {
+  return internal::NewtonEuler<T>(robot, q, qd, nullptr, Vector3<T>::Zero());
+}
+
 template <typename T>
 VectorX<T> BiasTorques(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd) {
-  const VectorX<T> zero = VectorX<T>::Constant(robot.dof(), T(0.0));
-  return InverseDynamics(robot, q, qd, zero);
+  return internal::NewtonEuler<T>(robot, q, qd, nullptr, Vector3<T>(-robot.gravity));
 }
 
 template <typename T>

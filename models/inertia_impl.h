@@ -43,15 +43,13 @@ std::vector<MatrixX<T>> InertiaDerivatives(const RobotModel<T>& robot, const Vec
   std::vector<MatrixX<T>> D(n, MatrixX<T>::Constant(n, n, T(0.0)));
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < n; ++k) {
-      for (int j = 0; j <= k; ++j) {
-        if (i <= j) continue;  // the subchain of j and k moves rigidly with q_i
-        T value;
-        if (i <= k) {
-          value = Dot(S[j], Cross(S[i], F[k]));
-        } else {
-          value = Dot(S[j], Cross(S[i], Apply(composite[i], S[k])) -
-                                Apply(composite[i], Cross(S[i], S[k])));
-        }
+      // The force paired with S_j does not depend on j; entries with j ≥ i are zero because the
+      // subchain of j and k moves rigidly with q_i.
+      const Force<T> F_ik = i <= k ? Cross(S[i], F[k])
+                                   : Cross(S[i], Apply(composite[i], S[k])) -
+                                         Apply(composite[i], Cross(S[i], S[k]));
+      for (int j = 0; j <= k && j < i; ++j) {
+        const T value = Dot(S[j], F_ik);
         D[i](k, j) = value;
         D[i](j, k) = value;
       }

@@ -195,6 +195,11 @@ TEST(Dynamics, InverseDynamicsEqualsTheLagrangianForm) {
     const Eigen::VectorXd rnea = InverseDynamics(robot, q, qd, qdd);
     EXPECT_LT((lagrange - rnea).cwiseAbs().maxCoeff(), 1e-11 * (1 + rnea.cwiseAbs().maxCoeff()))
         << robot.name;
+    const Eigen::VectorXd coriolis = Coriolis(robot, q, qd) * qd;
+    EXPECT_LT((CoriolisTorques(robot, q, qd) - coriolis).cwiseAbs().maxCoeff(),
+              1e-11 * (1 + coriolis.cwiseAbs().maxCoeff()));
+    EXPECT_LT((BiasTorques(robot, q, qd) - coriolis - Gravity(robot, q)).cwiseAbs().maxCoeff(),
+              1e-11 * (1 + rnea.cwiseAbs().maxCoeff()));
     const Eigen::VectorXd back = ForwardDynamics(robot, q, qd, rnea);
     EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-9) << robot.name;
   }
