@@ -18,7 +18,9 @@ option(ROBOCERT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # assume round-to-nearest.
 add_compile_options(-Wall -Wextra -Wpedantic -frounding-math)
 if(ROBOCERT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Assertions stay on (-UNDEBUG), so debug-only checks such as the interval rounding-mode check
+  # in models/scalars.h run too.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -UNDEBUG)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
