@@ -47,10 +47,16 @@ endif()
 # Every library sees headers as "folder/file.h" from the source root.
 include_directories(${CMAKE_SOURCE_DIR})
 
+include(cmake/robocert_kdl.cmake)
+
 add_subdirectory(models)
+set(ROBOCERT_LIBRARIES models)  # every library target, for the CLI, tests and benchmarks
 foreach(folder controllers analysis proofs reports)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
+  endif()
+  if(TARGET ${folder})
+    list(APPEND ROBOCERT_LIBRARIES ${folder})
   endif()
 endforeach()
 add_subdirectory(cli)

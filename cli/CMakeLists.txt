@@ -1,10 +1,4 @@
 # The robocert command: one file per subcommand, main.cc wires them together.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(robocert ${sources})
-set(robocert_libraries models)
-foreach(folder controllers analysis proofs reports)
-  if(TARGET ${folder})
-    list(APPEND robocert_libraries ${folder})
-  endif()
-endforeach()
-target_link_libraries(robocert PRIVATE ${robocert_libraries} CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(robocert PRIVATE ${ROBOCERT_LIBRARIES} CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -34,5 +34,10 @@ std::string GitCommit() { return \"${ROBOCERT_GIT_COMMIT}\"; }
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(models ${sources} ${catalog_cc} ${version_cc})
+# robot_urdf.cc also uses urdfdom's XML parser (TinyXML, for line numbers) and console_bridge
+# (to capture urdfdom's messages): linked explicitly rather than through urdfdom's own list.
+find_package(console_bridge REQUIRED)
+find_library(ROBOCERT_TINYXML_LIBRARY tinyxml REQUIRED)
 target_link_libraries(models PUBLIC Eigen3::Eigen Boost::headers Ceres::ceres
-                      PRIVATE yaml-cpp urdfdom::urdfdom_model)
+                      PRIVATE yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge
+                              ${ROBOCERT_TINYXML_LIBRARY})

@@ -12,17 +12,11 @@
 #include <tinyxml.h>  // urdfdom's own XML parser (linked through urdfdom), for line numbers
 #include <urdf_parser/urdf_parser.h>
 
+#include "models/frame.h"
 #include "models/input_error.h"
 
 namespace robocert::models {
 namespace {
-
-/// A rigid transform: the pose (R, p) of a frame in its parent.
-struct Frame {
-  Eigen::Matrix3d R{Eigen::Matrix3d::Identity()};
-  Eigen::Vector3d p{Eigen::Vector3d::Zero()};
-  Frame operator*(const Frame& child) const { return {R * child.R, p + R * child.p}; }
-};
 
 Frame ToFrame(const urdf::Pose& pose) {
   const urdf::Rotation& r = pose.rotation;

@@ -6,18 +6,12 @@
 #include <numbers>
 #include <sstream>
 
+#include "models/frame.h"
 #include "models/input_error.h"
 #include "models/yaml_reader.h"
 
 namespace robocert::models {
 namespace {
-
-/// A rigid transform: the pose (R, p) of a frame in its parent.
-struct Frame {
-  Eigen::Matrix3d R{Eigen::Matrix3d::Identity()};
-  Eigen::Vector3d p{Eigen::Vector3d::Zero()};
-  Frame operator*(const Frame& child) const { return {R * child.R, p + R * child.p}; }
-};
 
 Eigen::Matrix3d RotationX(double angle) {
   return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix();

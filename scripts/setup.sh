@@ -11,7 +11,8 @@ packages=(
   libeigen3-dev libboost-dev libceres-dev coinor-libipopt-dev libcgal-dev libsuitesparse-dev libtbb-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev liburdfdom-headers-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  liborocos-kdl-dev libkdl-parser-dev libtinyxml2-dev
+  libtinyxml-dev libtinyxml2-dev libconsole-bridge-dev
+  liborocos-kdl-dev libkdl-parser-dev
   gnuplot-nox
 )
 

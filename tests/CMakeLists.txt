@@ -4,17 +4,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-set(robocert_libraries models)
-foreach(folder controllers analysis proofs reports)
-  if(TARGET ${folder})
-    list(APPEND robocert_libraries ${folder})
-  endif()
-endforeach()
 
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${robocert_libraries} GTest::gtest GTest::gmock GTest::gtest_main
+  target_link_libraries(${name} PRIVATE ${ROBOCERT_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   add_dependencies(${name} robocert)  # CLI-level tests run the real executable
   target_compile_definitions(${name} PRIVATE

@@ -1,15 +1,4 @@
-# The KDL oracle (kdl_oracle_test): Debian's orocos-kdl and kdl_parser. kdl_parser's CMake
-# config pulls in ROS 2's ament and pluginlib and fails outside a ROS workspace, so its library
-# and header are found directly. KDL was built for SSE2: code that includes its headers gets
-# Eigen's matching alignment flags (../shared/PITFALLS.md).
+# kdl_oracle_test compares our dynamics with KDL's (cmake/robocert_kdl.cmake).
 if(TARGET kdl_oracle_test)
-  find_package(orocos_kdl REQUIRED)
-  find_library(ROBOCERT_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
-  find_path(ROBOCERT_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
-  target_include_directories(kdl_oracle_test PRIVATE ${orocos_kdl_INCLUDE_DIRS}
-                             ${ROBOCERT_KDL_PARSER_INCLUDE_DIR})
-  target_link_libraries(kdl_oracle_test PRIVATE ${ROBOCERT_KDL_PARSER_LIBRARY}
-                        ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
-  target_compile_definitions(kdl_oracle_test PRIVATE EIGEN_MAX_ALIGN_BYTES=16
-                             EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  robocert_link_kdl(kdl_oracle_test)
 endif()
