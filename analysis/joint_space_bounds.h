@@ -52,6 +52,7 @@ struct JointSpaceBounds {
   bool time_limit_hit{false};  ///< a search stopped at the time limit before its gap target
   double seconds{0.0};         ///< total wall time
   bool from_cache{false};      ///< read from the on-disk cache instead of computed
+  std::string cache_message;   ///< what the cache did (bounds_cache.h); empty when not used
 };
 
 /// Progress of a long run: which search, boxes still open, its current worst relative gap.

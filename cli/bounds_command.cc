@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "analysis/bounds_cache.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/commands.h"
 #include "models/catalog.h"
@@ -74,6 +75,7 @@ nlohmann::json ToJson(const analysis::JointSpaceBounds& b) {
   j["gravity_abs_max"] = ToJson(b.gravity_abs_max);
   j["time_limit_hit"] = b.time_limit_hit;
   j["seconds"] = b.seconds;
+  j["from_cache"] = b.from_cache;
   return j;
 }
 
@@ -110,7 +112,7 @@ void PrintTable(const analysis::JointSpaceBounds& b) {
               b.gravity_jacobian_abs_max[0][0].method.c_str(), b.inertia_abs_max[0][0].method.c_str(),
               b.inertia_eigen_min.method.c_str(), b.coriolis_constant.method.c_str(),
               b.gravity_abs_max[0].method.c_str());
-  std::printf("Total %.2f s%s\n", b.seconds,
+  std::printf("Total %.2f s%s%s\n", b.seconds, b.from_cache ? " (computed earlier, read from the cache)" : "",
               b.time_limit_hit ? "; the time limit stopped a search before its gap target: the bounds are sound but may be loose" : "");
 }
 
@@ -141,10 +143,13 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
     if (const std::string message = analysis::Validate(arguments->options); !message.empty())
       throw InputError("command line", message.substr(0, message.find(' ')), message);
     analysis::ValidateJointBox(robot, box, "--box");
-    const analysis::JointSpaceBounds bounds = analysis::ComputeJointSpaceBounds(
-        robot, box, arguments->options, [](const std::string& search, long left, double gap) {
+    analysis::CacheOptions cache;
+    cache.read = cache.write = !arguments->no_cache;
+    const analysis::JointSpaceBounds bounds = analysis::CachedJointSpaceBounds(
+        robot, box, arguments->options, cache, [](const std::string& search, long left, double gap) {
           std::fprintf(stderr, "bounds: %s: %ld boxes left, worst relative excess %.3g\n", search.c_str(), left, gap);
         });
+    if (!arguments->no_cache) std::fprintf(stderr, "bounds: %s\n", bounds.cache_message.c_str());
     if (arguments->json) {
       std::cout << ToJson(bounds).dump(2) << "\n";
     } else {
