@@ -21,7 +21,7 @@ using models::YamlField;
 
 // Top-level sections. A new section (e.g. `certify:`) is one more entry here and in Config.
 const std::vector<std::string> kTopLevelKeys = {"robot",      "units",   "controller", "task",
-                                                "simulation", "metrics", "description"};
+                                                "simulation", "metrics", "description", "certify"};
 
 models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& base_directory) {
   const std::string name = field.String("a robot: a catalog name or a .yaml/.urdf path");
@@ -179,6 +179,34 @@ MetricsOptions ReadMetrics(const YamlField& s, double rad_per, const std::string
   return o;
 }
 
+CertifyOptions ReadCertify(const YamlField& s, double rad_per, const std::string& angle) {
+  s.ExpectMap({"alpha", "kv_rho_share", "samples", "vdot_samples", "horizon", "initial_error",
+               "rel_gap", "time_limit"});
+  CertifyOptions o;
+  if (auto f = s.Optional("alpha")) o.alpha = ReadNonNegative(*f, "α in 1/s, > 0", true);
+  if (auto f = s.Optional("kv_rho_share")) {
+    o.kv_rho_share = f->Number("a share in (0, 1)");
+    if (!(o.kv_rho_share > 0.0 && o.kv_rho_share < 1.0))
+      f->Fail("a share in (0, 1)", std::to_string(o.kv_rho_share));
+  }
+  if (auto f = s.Optional("samples")) {
+    o.samples = static_cast<int>(controllers::ReadInteger(*f, 0, 1000000, "a sample count"));
+  }
+  if (auto f = s.Optional("vdot_samples")) {
+    o.vdot_samples = static_cast<int>(controllers::ReadInteger(*f, 0, 10000000, "a sample count"));
+  }
+  if (auto f = s.Optional("horizon")) o.horizon = ReadNonNegative(*f, "a time in s", true);
+  if (auto f = s.Optional("initial_error")) {
+    o.initial_error = ReadNonNegative(*f, "an angle in " + angle, true) * rad_per;
+  }
+  if (auto f = s.Optional("rel_gap")) {
+    o.rel_gap = f->Number("a relative gap in (0, 1)");
+    if (!(o.rel_gap > 0.0 && o.rel_gap < 1.0)) f->Fail("a relative gap in (0, 1)", std::to_string(o.rel_gap));
+  }
+  if (auto f = s.Optional("time_limit")) o.time_limit = ReadNonNegative(*f, "a time in s", true);
+  return o;
+}
+
 }  // namespace
 
 Config ParseConfig(const std::string& text, const std::string& source,
@@ -202,6 +230,7 @@ Config ParseConfig(const std::string& text, const std::string& source,
     config.simulation = ReadSimulation(*f, n, rad_per, units);
   }
   if (auto f = root.Optional("metrics")) config.metrics = ReadMetrics(*f, rad_per, units);
+  if (auto f = root.Optional("certify")) config.certify = ReadCertify(*f, rad_per, units);
   return config;
 }
 

@@ -4,6 +4,7 @@
 /// the simulation and the metrics. Later sections (`certify:`) are added as further members and
 /// further entries of the top-level key list in config.cc; everything else is rejected.
 
+#include <optional>
 #include <string>
 
 #include "analysis/metrics.h"
@@ -13,6 +14,20 @@
 #include "models/robot_model.h"
 
 namespace robocert::analysis {
+
+/// The `certify:` section (docs/config.md), in SI: options of `robocert certify`.
+struct CertifyOptions {
+  /// α of Meza's Proposition 1 for a constant-gain PID [1/s]; empty: chosen inside the sound
+  /// interval of (11). (A fuzzy PID's α is its own `controller.alpha`.)
+  std::optional<double> alpha;
+  double kv_rho_share{0.01};  ///< share θ of the slack of (12) given to K_vρ (0 < θ < 1)
+  int samples{256};           ///< falsification: simulated initial states
+  int vdot_samples{4096};     ///< falsification: states where V̇ is evaluated
+  double horizon{20.0};       ///< falsification: simulated time per start [s]
+  double initial_error{1.5707963267948966};  ///< PD family: initial errors in [−b, b] [rad]
+  double rel_gap{1e-3};       ///< bounds: target relative gap
+  double time_limit{60.0};    ///< bounds: time budget [s]
+};
 
 /// A parsed, unit-converted, validated config, all in SI.
 struct Config {
@@ -24,6 +39,7 @@ struct Config {
   Task task;
   SimulatorOptions simulation;
   MetricsOptions metrics;
+  CertifyOptions certify;
 };
 
 /// Parses a config's text. A relative robot path is taken relative to `base_directory`.

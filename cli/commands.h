@@ -22,5 +22,9 @@ void AddDynamicsCommand(CLI::App& app, int* exit_code);
 /// time limit stopped a search before its gap target.
 void AddBoundsCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
+/// `robocert basin CONFIG --slice I,J`: the empirical basin of attraction on a slice (issue 6).
+void AddBasinCommand(CLI::App& app, int* exit_code);
+/// `robocert certify CONFIG`: exit 0 certified, 1 rejected or refuted, 3 inconclusive (issue 5).
+void AddCertifyCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   AddDynamicsCommand(app, &exit_code);
   AddBoundsCommand(app, &exit_code);
   AddSimulateCommand(app, &exit_code);
+  AddBasinCommand(app, &exit_code);
+  AddCertifyCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -153,31 +153,49 @@ void AddCondition11(const std::vector<MezaJointGains>& gains, const Sides& sides
 
 void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
                          const MezaOptions& options, double alpha, MezaResult& result) {
-  double kv_rho_min = kInfinity;
+  // K_vρ,i = α m_i + θ (k_vl,i − α m_i) with m_i the sound (upper) side of Σ_j max|M_ij|, so
+  // that (12) holds whenever the upper side of (11) does; K_vσ,i = k_vl,i − K_vρ,i enters (14).
+  double kv_sigma_min = kInfinity;
   for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
+    const double kv = gains[i].kv.lower;
+    double kv_rho = kv;
+    double kv_sigma = 0.0;
+    {
+      UpwardRounding upward;
+      const Interval needed = Interval(alpha) * Interval(bounds.inertia_row_sum[i].upper);
+      const Interval slack = Interval(kv) - needed;
+      if (slack.lower() > 0.0) {
+        const Interval rho = needed + Interval(options.kv_rho_share) * slack;
+        kv_rho = rho.upper();  // σ = k_vl − ρ rounded down keeps σ + ρ ≤ k_vl
+        kv_sigma = (Interval(kv) - Interval(kv_rho)).lower();
+        if (kv_sigma < 0.0) kv_sigma = 0.0;
+      }
+    }
     Obligation o;
     o.id = "meza.condition_12";
     o.equation = "(12)";
     o.joint = i;
-    o.statement = "k_vρl,i / Σ_j max_q |M_ij| > α, with K_vρ = ρ K_v (ρ = " +
-                  std::to_string(options.kv_rho) + ")";
-    o.lhs = ToRange(AlphaUpperSide(options.kv_rho * gains[i].kv.lower, bounds.inertia_row_sum[i]));
+    o.statement = "k_vρl,i / Σ_j max_q |M_ij| > α, with K_vρ,i = α Σ_j max|M_ij| + θ·slack (θ = " +
+                  std::to_string(options.kv_rho_share) + ") and K_vσ = K_v − K_vρ";
+    o.lhs = ToRange(AlphaUpperSide(kv_rho, bounds.inertia_row_sum[i]));
     o.rhs = Exactly(alpha);
     o.uses = {"inertia_row_sum[" + std::to_string(i) + "]"};
     result.obligations.push_back(Decide(o));
-    kv_rho_min = std::min(kv_rho_min, options.kv_rho * gains[i].kv.lower);
+    kv_sigma_min = std::min(kv_sigma_min, kv_sigma);
   }
-  // (14), left side: η < λ_m{K_vρl} / (k_c α); its right side is the lower side of (11).
-  const Interval eta = Interval(kv_rho_min) / (Of(bounds.coriolis_constant) * Interval(alpha));
+  // (14), left side: η < λ_m{K_vσl} / (k_c α) (the printed K_vρ is K_vσ, see MezaOptions); its
+  // right side is the lower side of (11).
+  const Interval eta = Interval(kv_sigma_min) / (Of(bounds.coriolis_constant) * Interval(alpha));
   Obligation o;
   o.id = "meza.condition_14";
   o.equation = "(14)";
-  o.statement = "the ball D of radius η < λ_m{K_vρl} / (k_c α) is not empty";
+  o.statement = "the ball D of radius η < λ_m{K_vσl} / (k_c α) is not empty";
   o.lhs = ToRange(eta);
   o.rhs = Exactly(0.0);
   o.uses = {"coriolis_constant"};
   result.obligations.push_back(Decide(o));
-  result.eta = eta.lower();
+  result.eta = std::max(0.0, eta.lower());
+  result.kv_sigma_min = kv_sigma_min;
 }
 
 }  // namespace

@@ -46,9 +46,13 @@ struct MezaBounds {
 struct MezaOptions {
   /// α of (3) [1/s]; when empty, the geometric midpoint of the sound feasible interval.
   std::optional<double> alpha;
-  /// ρ of the split K_v = K_vρ + K_vσ with K_vρ = ρ K_v, K_vσ = (1 − ρ) K_v (eq. (12)); both
-  /// must be positive definite, so 0 < ρ < 1. Larger ρ gives a larger ball D in (14).
-  double kv_rho{0.99};
+  /// The split K_v = K_vρ + K_vσ of (12)–(14). (12) needs K_vρ − αM ≻ 0, and the bound after
+  /// (12) then leaves q̇ᵀ(K_v − αM)q̇ ≥ q̇ᵀ K_vσ q̇: it is K_vσ, not K_vρ as printed, that enters
+  /// (13) and (14) (a K_v counted twice otherwise; NOTES.md, our item 10). We give K_vρ the
+  /// part α Σ_j max|M_ij| it must dominate plus this fraction θ of the slack
+  /// k_vl,i − α Σ_j max|M_ij|, and K_vσ the rest: k_vσl,i = (1 − θ)(k_vl,i − α Σ_j max|M_ij|).
+  /// 0 < θ < 1; smaller θ gives a larger ball D in (14) and a smaller margin in (12).
+  double kv_rho_share{0.01};
 };
 
 /// An open interval (lower, upper) of α [1/s]; empty when lower ≥ upper.
@@ -67,9 +71,10 @@ struct MezaResult {
   AlphaInterval alpha_literal;  ///< the same under the paper's literal reading (k_il)
   double alpha{0.0};            ///< the α the obligations were evaluated at [1/s]
   std::string alpha_choice;     ///< "given" or how it was chosen
-  /// Every η below this satisfies (14): a guaranteed lower bound of λ_m{K_vρl} / (k_c α), the
+  /// Every η below this satisfies (14): a guaranteed lower bound of λ_m{K_vσl} / (k_c α), the
   /// radius of the ball D in (q̃, q̇, ω) [rad, rad/s, rad·s mixed, as the paper defines it].
   double eta{0.0};
+  double kv_sigma_min{0.0};  ///< λ_m{K_vσl} = min_i k_vσl,i of the split (MezaOptions) [N·m·s/rad]
   double epsilon{0.0};  ///< Assumption 2: K_i(ω) is constant for ‖ω‖ < ε = min_i ε_i [rad·s]
 };
 

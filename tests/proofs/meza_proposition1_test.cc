@@ -83,8 +83,10 @@ TEST(MezaProposition1, PaperGainsGiveTheHandComputedAlphaIntervals) {
   EXPECT_EQ(r.status, Status::kHolds);
   EXPECT_EQ(r.alpha_choice, "given");
   EXPECT_NEAR(r.epsilon, 0.573 / kPerDeg, 1e-15);
-  // η = ρ min_i k_vl,i / (k_c α).
-  EXPECT_NEAR(r.eta, 0.99 * 0.041 * kPerDeg / (m2 * l1 * lc2 * 2.0 * 2.0), 1e-9);
+  // η = min_i k_vσl,i / (k_c α) with k_vσl,i = (1 − θ)(k_vl,i − α Σ_j|M_ij|), θ = 0.01: joint 2
+  // decides, (1 − 0.01)(2.349 − 2 · 0.2877) = 1.756 N·m·s/rad.
+  EXPECT_NEAR(r.eta, 0.99 * (0.041 * kPerDeg - 2.0 * (M12 + M22)) / (m2 * l1 * lc2 * 2.0 * 2.0),
+              1e-9);
 }
 
 TEST(MezaProposition1, ChoosesAnAlphaInsideTheSoundIntervalWhenNoneIsGiven) {

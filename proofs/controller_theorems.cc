@@ -1,0 +1,221 @@
+#include "proofs/controller_theorems.h"
+
+#include <cmath>
+#include <limits>
+
+#include "models/scalars.h"
+
+namespace robocert::proofs {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// A constant gain as a tuner: every output equal, the breakpoints irrelevant.
+controllers::FuzzyTunerParameters ConstantTuner(double k) {
+  controllers::FuzzyTunerParameters t;
+  t.p = {1.0, 2.0, 3.0, 4.0};
+  t.k = {k, k, k};
+  return t;
+}
+
+// The enclosure scaled by |s| ≥ 0, rounded outward.
+analysis::Enclosure Scaled(analysis::Enclosure e, double s) {
+  UpwardRounding upward;
+  const Interval x = Interval(e.lower, e.upper) * Interval(std::abs(s));
+  e.lower = x.lower();
+  e.upper = x.upper();
+  return e;
+}
+
+// The residual gravity factor of a PID-type law with optional ĝ: g − ĝ = scale · g when ĝ's
+// model is the robot with masses scaled by s (gravity is linear in the masses). A payload in ĝ's
+// model changes g − ĝ by a term that is not a multiple of g: no factor.
+std::optional<double> GravityScale(const controllers::ControllerSpec& spec, double sign) {
+  if (!spec.gravity_compensation) return 1.0;
+  if (spec.gravity_model.payload_mass != 0.0) return std::nullopt;
+  return 1.0 - sign * spec.gravity_model.mass_scale;
+}
+
+ControllerTheorem None(const std::string& type, const std::string& why) {
+  ControllerTheorem t;
+  t.kind = TheoremKind::kNone;
+  t.theorem = "none";
+  t.message = "no theorem in robocert covers this law yet (" + type + "): " + why;
+  t.status = Status::kInconclusive;
+  return t;
+}
+
+ControllerTheorem Meza(MezaLaw law, const analysis::JointSpaceBounds& bounds,
+                       const MezaOptions& options, std::vector<std::string> notes) {
+  MezaBounds b;
+  for (const auto& e : bounds.gravity_jacobian_row_sum)
+    b.gravity_jacobian_row_sum.push_back(Scaled(e, law.gravity_scale));
+  b.inertia_row_sum = bounds.inertia_row_sum;
+  b.coriolis_constant = bounds.coriolis_constant;
+  ControllerTheorem t;
+  t.kind = TheoremKind::kMeza;
+  t.theorem = "Meza, Santibáñez, Soto & Llama, Proposition 1 (PID with state-dependent gains, "
+              "local asymptotic stability)";
+  MezaResult r = CheckMezaProposition1(law.gains, b, options);
+  law.alpha = r.alpha;
+  t.obligations = r.obligations;
+  t.status = r.status;
+  t.meza = std::move(r);
+  t.meza_law = std::move(law);
+  t.notes = std::move(notes);
+  return t;
+}
+
+ControllerTheorem FromFuzzy(const controllers::FuzzyPidParameters& p,
+                            const analysis::JointSpaceBounds& bounds, const TheoremOptions& options) {
+  MezaLaw law;
+  for (const controllers::FuzzyPidJoint& j : p.joints) {
+    law.joints.push_back({j.kp, j.kv, j.ki});
+    MezaJointGains g;
+    g.kp = {j.kp.k[0], j.kp.k[2]};
+    g.kv = {j.kv.k[0], j.kv.k[2]};
+    g.ki = {j.ki.k[0], j.ki.k[2]};
+    // μ^S = 1 on [0, p1], so the tuner outputs k3 there: constant for |ω_i| ≤ p1.
+    g.ki_constant_radius = j.ki.p[0];
+    law.gains.push_back(g);
+  }
+  law.gravity_scale = 1.0;
+  MezaOptions o;
+  o.alpha = p.alpha;
+  o.kv_rho_share = options.kv_rho_share;
+  return Meza(std::move(law), bounds, o,
+              {"gain ranges [k1, k3] of each tuner (Assumption 1); ε_i = p1 of the k_i tuner "
+               "(Assumption 2); α = the controller's alpha",
+               "near ω = 0 the k_i tuner outputs its S-rule value k3, the largest: Assumption 2's "
+               "K'_il is k_iu/α, so K'_p > 0 needs k_iu (the sound reading of (11))"});
+}
+
+ControllerTheorem FromPid(const controllers::PidParameters& p, double gravity_scale,
+                          const analysis::JointSpaceBounds& bounds, const TheoremOptions& options,
+                          std::vector<std::string> notes) {
+  MezaLaw law;
+  for (Eigen::Index i = 0; i < p.Kp.size(); ++i) {
+    law.joints.push_back({ConstantTuner(p.Kp[i]), ConstantTuner(p.Kd[i]), ConstantTuner(p.Ki[i])});
+    MezaJointGains g;
+    g.kp = {p.Kp[i], p.Kp[i]};
+    g.kv = {p.Kd[i], p.Kd[i]};
+    g.ki = {p.Ki[i], p.Ki[i]};
+    g.ki_constant_radius = kInfinity;
+    law.gains.push_back(g);
+  }
+  law.gravity_scale = gravity_scale;
+  MezaOptions o;
+  o.alpha = options.alpha;
+  o.kv_rho_share = options.kv_rho_share;
+  if (p.form == controllers::PidForm::kErrorDerivative)
+    notes.push_back("error-derivative form: for set-points q̇_d = 0, so K_d ė = −K_d q̇, the "
+                    "q̇-damping form of Meza (2)");
+  notes.push_back(options.alpha ? "α given in certify.alpha"
+                                : "α chosen inside the sound interval of (11) (certify.alpha "
+                                  "gives it)");
+  if (gravity_scale != 1.0)
+    notes.push_back("the PID holds the residual gravity g − ĝ = " + std::to_string(gravity_scale) +
+                    " · g: the gravity bounds are scaled by |" + std::to_string(gravity_scale) +
+                    "|");
+  return Meza(std::move(law), bounds, o, std::move(notes));
+}
+
+ControllerTheorem FromPdFamily(PdFamilyLaw law, const controllers::ControllerSpec& spec,
+                               const models::RobotModel<double>& robot,
+                               const analysis::JointSpaceBounds& bounds) {
+  const int n = robot.dof();
+  law.gravity_compensation = spec.gravity_compensation;
+  law.exact_gravity = spec.gravity_model.IsIdentity();
+  PdFamilyBounds b;
+  b.gravity_abs_max = bounds.gravity_abs_max;
+  b.gravity_lipschitz = bounds.gravity_lipschitz;
+  b.effort_limits.resize(n);
+  for (int i = 0; i < n; ++i) b.effort_limits[i] = robot.joints[i].effort_limit;
+  if (law.gravity_compensation && !law.exact_gravity && spec.gravity_model.payload_mass == 0.0) {
+    for (const auto& e : bounds.gravity_abs_max)
+      b.gravity_error_abs_max.push_back(Scaled(e, 1.0 - spec.gravity_model.mass_scale));
+  }
+  ControllerTheorem t;
+  t.kind = TheoremKind::kPdFamily;
+  t.notes.push_back(law.exact_gravity ? "exact gravity: ĝ's model is the unchanged robot"
+                                      : "ĝ's model differs from the robot");
+  PdFamilyResult r = CheckPdFamily(law, b);
+  t.theorem = r.theorem;
+  t.obligations = r.obligations;
+  t.status = r.status;
+  t.pd = std::move(r);
+  t.pd_law = std::move(law);
+  return t;
+}
+
+PdShape ToShape(controllers::ReyesShape shape) {
+  switch (shape) {
+    case controllers::ReyesShape::kTanh:
+      return PdShape::kTanh;
+    case controllers::ReyesShape::kSinh:
+      return PdShape::kSinh;
+    case controllers::ReyesShape::kAtan:
+      return PdShape::kAtan;
+  }
+  return PdShape::kTanh;
+}
+
+}  // namespace
+
+ControllerTheorem CheckControllerTheorem(const controllers::ControllerSpec& spec,
+                                         const models::RobotModel<double>& robot,
+                                         const analysis::JointSpaceBounds& bounds,
+                                         const TheoremOptions& options) {
+  using namespace controllers;
+  if (const auto* p = std::get_if<FuzzyPidParameters>(&spec.parameters))
+    return FromFuzzy(*p, bounds, options);
+  if (const auto* p = std::get_if<PidParameters>(&spec.parameters)) {
+    const auto scale = GravityScale(spec, 1.0);
+    if (!scale)
+      return None(spec.type, "PID with a gravity estimate carrying a payload: g − ĝ is not a "
+                             "multiple of g, and Meza's Proposition 1 needs its bounds");
+    return FromPid(*p, *scale, bounds, options, {"constant gains: Meza's Proposition 1 with "
+                                                 "k_l = k_u"});
+  }
+  if (const auto* p = std::get_if<SummedPidParameters>(&spec.parameters)) {
+    const double sign = p->gravity_sign == LiYuGravitySign::kCompensate ? 1.0 : -1.0;
+    const auto scale = GravityScale(spec, sign);
+    if (!scale)
+      return None(spec.type, "the gravity estimate carries a payload: g − ĝ is not a multiple of g");
+    PidParameters total;
+    const int n = robot.dof();
+    total.Kp = total.Ki = total.Kd = Eigen::VectorXd::Zero(n);
+    total.form = PidForm::kErrorDerivative;
+    for (const PidParameters& term : p->terms) {
+      total.Kp += term.Kp;
+      total.Ki += term.Ki;
+      total.Kd += term.Kd;
+    }
+    return FromPid(total, *scale, bounds, options,
+                   {"Li–Yu summed PID: the obligations of the single PID with the summed gains "
+                    "Σ K_p, Σ K_i, Σ K_d"});
+  }
+  if (const auto* p = std::get_if<PdParameters>(&spec.parameters)) {
+    PdFamilyLaw law;
+    law.shape = PdShape::kLinear;
+    law.Kp = p->Kp;
+    law.Kv = p->Kv;
+    law.lambda = Eigen::VectorXd::Ones(p->Kp.size());
+    return FromPdFamily(std::move(law), spec, robot, bounds);
+  }
+  if (const auto* p = std::get_if<ReyesParameters>(&spec.parameters)) {
+    PdFamilyLaw law;
+    law.shape = ToShape(p->shape);
+    law.Kp = p->Kp;
+    law.Kv = p->Kv;
+    law.lambda = p->lambda;
+    return FromPdFamily(std::move(law), spec, robot, bounds);
+  }
+  if (std::holds_alternative<ReyesSwitchingParameters>(spec.parameters))
+    return None(spec.type, "the switching law (10) of Reyes et al. is not a member of the family "
+                           "(3) covered by their Proposition");
+  return None(spec.type, "the Jacobian-transpose (Cartesian) law has no joint-space obligations "
+                         "here");
+}
+
+}  // namespace robocert::proofs

@@ -1,0 +1,301 @@
+#include "proofs/falsification.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "analysis/low_discrepancy.h"
+#include "analysis/simulator.h"
+#include "analysis/task.h"
+#include "models/inertia.h"
+
+namespace robocert::proofs {
+namespace {
+
+// A controller started from a chosen internal state z(0) (the simulator starts every law at
+// InitialState()); everything else is the wrapped law's.
+class StartedController final : public controllers::Controller {
+ public:
+  StartedController(const controllers::Controller& inner, Eigen::VectorXd z0)
+      : inner_(inner), z0_(std::move(z0)) {}
+  std::string Name() const override { return inner_.Name(); }
+  int dof() const override { return inner_.dof(); }
+  int state_size() const override { return inner_.state_size(); }
+  Eigen::VectorXd InitialState() const override { return z0_; }
+  Eigen::VectorXd Torque(const controllers::ControllerInput& in) const override {
+    return inner_.Torque(in);
+  }
+  Eigen::VectorXd StateDerivative(const controllers::ControllerInput& in) const override {
+    return inner_.StateDerivative(in);
+  }
+
+ private:
+  const controllers::Controller& inner_;
+  Eigen::VectorXd z0_;
+};
+
+// The ideal loop of the theorems: continuous time, exact velocities, no saturation, no
+// friction, the plant equal to the robot.
+analysis::SimulatorOptions IdealLoop(int n, double horizon) {
+  analysis::SimulatorOptions o;
+  o.control_period = 0.0;
+  o.saturation = false;
+  o.output_period = std::min(1e-3, horizon / 100.0);
+  o.viscous_friction = Eigen::VectorXd::Zero(n);
+  o.coulomb_friction = Eigen::VectorXd::Zero(n);
+  return o;
+}
+
+// A point of the unit ball in `dims` dimensions from Halton points: the first that falls in
+// the ball, starting at *index (advanced past it).
+Eigen::VectorXd BallPoint(int* index, int dims) {
+  for (;;) {
+    const Eigen::VectorXd u = 2.0 * analysis::HaltonPoint((*index)++, dims).array() - 1.0;
+    if (u.squaredNorm() < 1.0) return u;
+  }
+}
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Simulates one Meza start x0 = (q̃, q̇, ω) about q_d and checks convergence and V.
+std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
+                                      const controllers::Controller& controller,
+                                      const models::RobotModel<double>& robot,
+                                      const Eigen::VectorXd& q_d, const Eigen::VectorXd& x0,
+                                      int step, const FalsificationOptions& options) {
+  const int n = robot.dof();
+  const double alpha = law.alpha;
+  const Eigen::VectorXd q_tilde0 = x0.head(n), omega0 = x0.tail(n);
+  // ∫q̃ = (ω + s − q̃)/α, and the fuzzy law's own ω starts at the paper's ω so that its k_i
+  // tuner reads the paper's ω throughout (ω_c − α∫q̃ − q̃ is constant along solutions).
+  const Eigen::VectorXd integral0 = (omega0 + loop.omega_shift() - q_tilde0) / alpha;
+  Eigen::VectorXd z0(controller.state_size());
+  if (controller.state_size() == 2 * n) {
+    z0 << integral0, omega0;
+  } else {
+    z0 = integral0;
+  }
+  const StartedController started(controller, z0);
+  analysis::Task task = analysis::SetpointTask(q_d, options.horizon, q_d - q_tilde0);
+  task.qd0 = x0.segment(n, n);
+  const analysis::SimulationTrace trace =
+      analysis::Simulate(robot, started, task, IdealLoop(n, options.horizon));
+  // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule on the trace.
+  const int samples = trace.samples();
+  const int stride = std::max(1, samples / 400);
+  Eigen::VectorXd running = Eigen::VectorXd::Zero(n);
+  const double v0 = loop.V(x0);
+  double v_previous = v0;
+  Eigen::VectorXd x(3 * n);
+  Eigen::VectorXd q_tilde_previous = q_tilde0;
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::VectorXd q_tilde = q_d - trace.q.col(k);
+    if (k > 0) running += 0.5 * (trace.t[k] - trace.t[k - 1]) * (q_tilde + q_tilde_previous);
+    q_tilde_previous = q_tilde;
+    if (k % stride != 0 && k != samples - 1) continue;
+    x << q_tilde, trace.qd.col(k), omega0 + alpha * running + q_tilde - q_tilde0;
+    const double v = loop.V(x);
+    if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12)) {
+      return Counterexample{"V increased", step, x0, v - v_previous,
+                            "V rose from " + std::to_string(v_previous) + " to " +
+                                std::to_string(v) + " at t = " + std::to_string(trace.t[k]) + " s"};
+    }
+    v_previous = std::min(v_previous, v);
+  }
+  const double ratio = x.norm() / std::max(x0.norm(), 1e-300);
+  if (!(ratio <= options.convergence_ratio)) {
+    return Counterexample{"not converged", step, x0, ratio,
+                          "‖x(T)‖/‖x(0)‖ = " + std::to_string(ratio) + " after " +
+                              std::to_string(options.horizon) + " s"};
+  }
+  return std::nullopt;
+}
+
+// V̇ / (‖q̃‖² + ‖q̇‖²): the theorem says ≤ 0 on D ∩ N; 0 on the set q̃ = q̇ = 0.
+double NormalizedVDot(const MezaClosedLoop& loop, const Eigen::VectorXd& x, int n) {
+  const double scale = x.head(2 * n).squaredNorm();
+  if (scale < 1e-16) return -std::numeric_limits<double>::infinity();
+  return loop.VDot(x) / scale;
+}
+
+// Pulls x back into D ∩ N (slightly inside).
+Eigen::VectorXd IntoDomain(Eigen::VectorXd x, int n, double eta, double epsilon) {
+  const double w = x.tail(n).norm();
+  if (w >= epsilon) x.tail(n) *= 0.999 * epsilon / w;
+  const double r = x.norm();
+  if (r >= eta) x *= 0.999 * eta / r;
+  return x;
+}
+
+}  // namespace
+
+FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
+                                const controllers::ControllerSpec& spec,
+                                const models::RobotModel<double>& robot,
+                                const std::vector<Eigen::VectorXd>& setpoints,
+                                const FalsificationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FalsificationResult result;
+  result.ran = true;
+  result.method = "Halton starts in Ω_c (points of the ellipsoid {W ≤ c} ⊇ Ω_c pulled along their "
+                  "ray into {V ≤ c}), simulated without saturation; V̇ on a Halton sample of "
+                  "D ∩ N refined by a pattern search";
+  const int n = robot.dof();
+  const auto controller = controllers::MakeController(spec, robot);
+  // x = L⁻ᵀ u √(2c) maps the unit ball onto {W ≤ c}, W = ½ xᵀ P x, P = L Lᵀ.
+  const Eigen::LLT<Eigen::MatrixXd> llt(region.lower_form);
+  const Eigen::MatrixXd to_ellipsoid =
+      llt.matrixU().solve(Eigen::MatrixXd::Identity(3 * n, 3 * n)) * std::sqrt(2.0 * region.level);
+  int halton = 1;
+  const int steps = static_cast<int>(setpoints.size());
+  for (int k = 0; k < options.samples && !result.counterexample; ++k) {
+    const int step = k % steps;
+    const MezaClosedLoop loop(law, robot, setpoints[step]);
+    Eigen::VectorXd x0 = to_ellipsoid * BallPoint(&halton, 3 * n);
+    double lo = 0.0, hi = 1.0;
+    if (loop.V(x0) > region.level) {  // bisection on the ray for a point with V ≤ c
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (loop.V(mid * x0) <= region.level ? lo : hi) = mid;
+      }
+      x0 *= lo;
+    }
+    ++result.samples;
+    if (auto c = RunMeza(law, loop, *controller, robot, setpoints[step], x0, step, options)) {
+      result.counterexample = c;
+    } else {
+      ++result.converged;
+    }
+  }
+  // V̇ search on D ∩ N for each set-point.
+  result.vdot_max_normalized = -std::numeric_limits<double>::infinity();
+  const double eta = region.eta, epsilon = std::min(region.epsilon, region.eta);
+  for (int step = 0; step < steps && !result.counterexample; ++step) {
+    const MezaClosedLoop loop(law, robot, setpoints[step]);
+    std::vector<std::pair<double, Eigen::VectorXd>> best;
+    int index = 1, omega_index = 7919;
+    const int per_step = std::max(1, options.vdot_samples / steps);
+    for (int k = 0; k < per_step; ++k) {
+      Eigen::VectorXd x(3 * n);
+      x.head(2 * n) = eta * BallPoint(&index, 2 * n);
+      x.tail(n) = epsilon * BallPoint(&omega_index, n);
+      x = IntoDomain(x, n, eta, epsilon);
+      best.emplace_back(NormalizedVDot(loop, x, n), x);
+      ++result.vdot_samples;
+    }
+    std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    best.resize(std::min<size_t>(best.size(), 8));
+    for (auto& [value, x] : best) {  // pattern search: ± steps along each coordinate
+      double h = 0.05 * eta;
+      for (int it = 0; it < 60 && h > 1e-6 * eta; ++it) {
+        bool improved = false;
+        for (int j = 0; j < 3 * n; ++j) {
+          for (const double sign : {1.0, -1.0}) {
+            Eigen::VectorXd y = x;
+            y[j] += sign * (j >= 2 * n ? std::min(h, epsilon) : h);
+            y = IntoDomain(y, n, eta, epsilon);
+            const double v = NormalizedVDot(loop, y, n);
+            ++result.vdot_samples;
+            if (v > value) {
+              value = v;
+              x = y;
+              improved = true;
+            }
+          }
+        }
+        if (!improved) h *= 0.5;
+      }
+      result.vdot_max_normalized = std::max(result.vdot_max_normalized, value);
+      // Positive beyond the difference noise (relative 1e-6 of V per unit of the field's rate).
+      const double vdot = loop.VDot(x);
+      const double rate = loop.Field(x).norm() / std::max(x.norm(), 1e-300);
+      if (vdot > 1e-6 * std::abs(loop.V(x)) * std::max(1.0, rate) && vdot > 1e-12) {
+        result.counterexample = Counterexample{"V̇ > 0", step, x, vdot,
+                                               "V̇ = " + std::to_string(vdot) + " > 0 inside D ∩ N"};
+        break;
+      }
+    }
+  }
+  result.seconds = Seconds(start);
+  return result;
+}
+
+FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
+                                    const controllers::ControllerSpec& spec,
+                                    const models::RobotModel<double>& robot,
+                                    const std::vector<Eigen::VectorXd>& setpoints,
+                                    const FalsificationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FalsificationResult result;
+  result.ran = true;
+  const PdFamilyLaw& law = *theorem.pd_law;
+  const bool lyapunov = law.gravity_compensation && law.exact_gravity;
+  result.method = std::string("Halton initial errors in [−b, b]ⁿ from rest, simulated without "
+                              "saturation; ") +
+                  (lyapunov ? "V = ½q̇ᵀMq̇ + U(K_p, q̃) must not increase"
+                            : "the final error must lie within the steady-state bound");
+  const int n = robot.dof();
+  const auto controller = controllers::MakeController(spec, robot);
+  const auto potential = [&](const Eigen::VectorXd& e) {
+    double u = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double x = law.lambda[i] * e[i];
+      double F = 0.5 * x * x;
+      if (law.shape == PdShape::kTanh) F = std::log(std::cosh(x));
+      if (law.shape == PdShape::kSinh) F = std::cosh(x) - 1.0;
+      if (law.shape == PdShape::kAtan) F = x * std::atan(x) - 0.5 * std::log1p(x * x);
+      u += law.Kp[i] / law.lambda[i] * F;
+    }
+    return u;
+  };
+  const int steps = static_cast<int>(setpoints.size());
+  for (int k = 0; k < options.samples && !result.counterexample; ++k) {
+    const int step = k % steps;
+    const Eigen::VectorXd& q_d = setpoints[step];
+    const Eigen::VectorXd e0 =
+        options.pd_error_box * (2.0 * analysis::HaltonPoint(k + 1, n).array() - 1.0).matrix();
+    const analysis::Task task = analysis::SetpointTask(q_d, options.horizon, q_d - e0);
+    const analysis::SimulationTrace trace =
+        analysis::Simulate(robot, *controller, task, IdealLoop(n, options.horizon));
+    ++result.samples;
+    Eigen::VectorXd x0(2 * n);
+    x0 << e0, Eigen::VectorXd::Zero(n);
+    const int last = trace.samples() - 1;
+    const Eigen::VectorXd e_end = q_d - trace.q.col(last);
+    if (lyapunov) {
+      const double v0 = potential(e0);
+      double v_previous = v0;
+      const int stride = std::max(1, trace.samples() / 400);
+      for (int j = 0; j <= last && !result.counterexample; j += stride) {
+        const Eigen::VectorXd q = trace.q.col(j), qd = trace.qd.col(j);
+        const double v = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + potential(q_d - q);
+        if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12))
+          result.counterexample = Counterexample{"V increased", step, x0, v - v_previous,
+                                                 "V rose at t = " + std::to_string(trace.t[j]) + " s"};
+        v_previous = std::min(v, v_previous);
+      }
+      Eigen::VectorXd x_end(2 * n);
+      x_end << e_end, trace.qd.col(last);
+      const double ratio = x_end.norm() / std::max(x0.norm(), 1e-300);
+      if (!result.counterexample && !(ratio <= options.convergence_ratio))
+        result.counterexample = Counterexample{"not converged", step, x0, ratio,
+                                               "‖(q̃, q̇)(T)‖/‖q̃(0)‖ = " + std::to_string(ratio)};
+    } else if (theorem.pd && theorem.pd->steady_state_error_bound) {
+      const Eigen::VectorXd& bound = *theorem.pd->steady_state_error_bound;
+      for (int i = 0; i < n && !result.counterexample; ++i) {
+        if (std::abs(e_end[i]) > bound[i] * (1.0 + 1e-6) + 1e-9)
+          result.counterexample = Counterexample{"error above the bound", step, x0, std::abs(e_end[i]),
+                                                 "the final error exceeds the steady-state bound"};
+      }
+    }
+    if (!result.counterexample) ++result.converged;
+  }
+  result.seconds = Seconds(start);
+  return result;
+}
+
+}  // namespace robocert::proofs

@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// Trying to break a certificate (issue 5): the papers' proofs and our code can both be wrong.
+/// Initial states sampled in the certified region are simulated in closed loop (analysis::Simulate,
+/// continuous time, no saturation, no friction, the robot itself as the plant) and must converge
+/// with V non-increasing; and V̇ is searched for a positive value where the theorem says V̇ ≤ 0.
+///
+/// The V̇ search is a dense deterministic Halton sample of D ∩ N plus a local pattern search
+/// from the best points (not Ipopt: V̇ is evaluated by differences of V along the field, and a
+/// derivative-free search is robust to the tuners' kinks).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "controllers/controller_config.h"
+#include "models/robot_model.h"
+#include "proofs/controller_theorems.h"
+#include "proofs/meza_region.h"
+
+namespace robocert::proofs {
+
+struct FalsificationOptions {
+  int samples{256};          ///< simulated initial states (low-discrepancy), split over set-points
+  int vdot_samples{4096};    ///< states where V̇ is evaluated (Meza only)
+  double horizon{20.0};      ///< simulated time per sample [s]
+  /// A run converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ (PD family: in (q̃, q̇)). The
+  /// integral mode of the Meza example decays with a time constant near 20 s, hence 0.5.
+  double convergence_ratio{0.5};
+  /// V may rise by this fraction of V(0) between samples (integrator and quadrature error).
+  double v_tolerance{1e-6};
+  double pd_error_box{M_PI / 2};  ///< PD family: initial errors q̃(0) in [−b, b]ⁿ, from rest [rad]
+};
+
+/// A state that breaks the certificate.
+struct Counterexample {
+  std::string kind;         ///< "not converged", "V increased" or "V̇ > 0"
+  int step{0};              ///< the set-point (step of the task) it belongs to
+  Eigen::VectorXd state;    ///< x(0) = (q̃, q̇, ω) (PD family: (q̃, q̇)) [rad, rad/s, rad·s]
+  double value{0.0};        ///< ‖x(T)‖/‖x(0)‖, the rise of V, or V̇
+  std::string message;
+};
+
+struct FalsificationResult {
+  bool ran{false};
+  int samples{0};       ///< initial states simulated
+  int converged{0};     ///< of them, converged with V non-increasing
+  int vdot_samples{0};  ///< states where V̇ was evaluated
+  double vdot_max_normalized{0.0};  ///< max of V̇ / (‖q̃‖² + ‖q̇‖²) found [1/s]
+  std::optional<Counterexample> counterexample;
+  std::string method;
+  double seconds{0.0};
+};
+
+/// Samples Ω_c of `region` for each set-point. @pre region.valid.
+FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
+                                const controllers::ControllerSpec& spec,
+                                const models::RobotModel<double>& robot,
+                                const std::vector<Eigen::VectorXd>& setpoints,
+                                const FalsificationOptions& options);
+
+/// Samples a box of initial errors from rest for a PD-family law; V = ½q̇ᵀMq̇ + U(K_p, q̃) must
+/// not increase when the gravity compensation is exact; otherwise the final error must lie
+/// within the steady-state bound when there is one.
+FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
+                                    const controllers::ControllerSpec& spec,
+                                    const models::RobotModel<double>& robot,
+                                    const std::vector<Eigen::VectorXd>& setpoints,
+                                    const FalsificationOptions& options);
+
+}  // namespace robocert::proofs

@@ -1,0 +1,17 @@
+# The Meza example at α = 1.03 1/s: between the literal (0.70) and the sound (1.06) lower ends
+# of (11) for joint 1, above both for joint 2. Only the sound reading of (11) fails.
+robot: cicese-2dof
+units: deg
+controller:
+  type: fuzzy-pid
+  alpha: 1.03
+  joints:
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [2.97, 10.47, 17.45]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [1.66, 2.0, 2.5]}
+      ki: {breakpoints: [0.573, 5.73, 14.325, 28.65], outputs: [1.57, 1.92, 2.36]}
+    - kp: {breakpoints: [2, 4, 10, 30], outputs: [0.15, 0.87, 1.75]}
+      kv: {breakpoints: [2, 4, 10, 30], outputs: [0.041, 0.26, 0.5]}
+      ki: {breakpoints: [5.73, 28.65, 57.3, 114.6], outputs: [0.0087, 0.035, 0.087]}
+task:
+  setpoints: [[45, 90], [90, 45], [45, 90]]
+  hold: 2.0
