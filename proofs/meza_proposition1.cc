@@ -111,8 +111,8 @@ void AddCondition10(const std::vector<MezaJointGains>& gains, const MezaBounds& 
   }
 }
 
-void AddCondition11(const std::vector<MezaJointGains>& gains, const Sides& sides, double alpha,
-                    std::vector<Obligation>& out) {
+void AddCondition11(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
+                    const Sides& sides, double alpha, std::vector<Obligation>& out) {
   for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
     const std::string row = std::to_string(i);
     Obligation upper;
@@ -140,11 +140,18 @@ void AddCondition11(const std::vector<MezaJointGains>& gains, const Sides& sides
       if (side) {
         lower.rhs = ToRange(*side);
         lower = Decide(lower);
+      } else if (gains[i].kp.lower > bounds.gravity_jacobian_row_sum[i].lower) {
+        // (10) is inconclusive: the denominator k_pl − Σ max|∂g/∂q| may be positive.
+        lower.rhs = {0.0, kInfinity};
+        lower.status = Status::kInconclusive;
+        lower.margin = -kInfinity;
+        lower.message = "(10) is inconclusive, so the lower side of (11) is unbounded above: "
+                        "tighten the bounds (smaller --rel-gap)";
       } else {
         lower.rhs = {kInfinity, kInfinity};
         lower.status = Status::kFails;
         lower.margin = -kInfinity;
-        lower.message = "(10) does not hold provably, so no α satisfies the lower side of (11)";
+        lower.message = "(10) fails, so no α satisfies the lower side of (11)";
       }
       out.push_back(lower);
     }
@@ -226,7 +233,7 @@ MezaResult CheckMezaProposition1(const std::vector<MezaJointGains>& gains, const
 
   AddAssumptions(gains, result.obligations);
   AddCondition10(gains, bounds, result.obligations);
-  AddCondition11(gains, sides, result.alpha, result.obligations);
+  AddCondition11(gains, bounds, sides, result.alpha, result.obligations);
   AddCondition12And14(gains, bounds, options, result.alpha, result);
   result.status = Combine(result.obligations);
   return result;
