@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/commands.h"
@@ -227,8 +228,10 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     std::optional<analysis::JointSpaceBounds> bounds;
     proofs::Certificate certificate;
     try {
-      bounds = analysis::ComputeJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                                 bounds_options);
+      analysis::CacheOptions cache;
+      cache.read = cache.write = !options->no_cache;
+      bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
+                                                bounds_options, cache);
     } catch (const std::exception& e) {  // a robot the bounds cannot handle: no verdict
       certificate.verdict = proofs::Verdict::kInconclusive;
       certificate.reason = std::string("the joint-space bounds could not be computed: ") + e.what();
