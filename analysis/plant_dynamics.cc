@@ -2,84 +2,218 @@
 
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/Geometry>
+#include <string>
 
 namespace robocert::analysis {
 namespace {
 
-// Rodrigues: I + sin q [k]× + (1 − cos q)[k]×², for a unit axis k; exact and cheap for the
-// coordinate axes (as models::AxisRotation).
-Eigen::Matrix3d Rotation(const Eigen::Vector3d& k, double q) {
-  const double c = std::cos(q), s = std::sin(q);
-  for (int i = 0; i < 3; ++i) {
-    const int a = (i + 1) % 3, b = (i + 2) % 3;
-    if (k[a] == 0.0 && k[b] == 0.0 && (k[i] == 1.0 || k[i] == -1.0)) {
-      const double si = k[i] * s;
-      Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
-      R(i, i) = 1.0;
-      R(a, a) = c;
-      R(b, b) = c;
-      R(a, b) = -si;
-      R(b, a) = si;
-      return R;
-    }
+// Small fixed-size products written out: at these sizes Eigen's generic product kernels are
+// not inlined, and they were half of the plant's instructions (callgrind).
+inline Eigen::Vector3d Times(const Eigen::Matrix3d& R, const Eigen::Vector3d& v) {
+  return {R(0, 0) * v[0] + R(0, 1) * v[1] + R(0, 2) * v[2],
+          R(1, 0) * v[0] + R(1, 1) * v[1] + R(1, 2) * v[2],
+          R(2, 0) * v[0] + R(2, 1) * v[1] + R(2, 2) * v[2]};
+}
+
+inline Eigen::Matrix3d Times(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
+  Eigen::Matrix3d C;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
   }
-  Eigen::Matrix3d K;
-  K << 0.0, -k.z(), k.y(), k.z(), 0.0, -k.x(), -k.y(), k.x(), 0.0;
-  return Eigen::Matrix3d::Identity() + s * K + (1.0 - c) * (K * K);
+  return C;
+}
+
+// I v for a symmetric I given by its six entries.
+template <typename Symmetric>
+inline Eigen::Vector3d SymmetricTimes(const Symmetric& I, const Eigen::Vector3d& v) {
+  return {I.xx * v[0] + I.xy * v[1] + I.xz * v[2], I.xy * v[0] + I.yy * v[1] + I.yz * v[2],
+          I.xz * v[0] + I.yz * v[1] + I.zz * v[2]};
+}
+
+template <typename Symmetric>
+inline void Add(Symmetric& a, const Symmetric& b) {
+  a.xx += b.xx;
+  a.yy += b.yy;
+  a.zz += b.zz;
+  a.xy += b.xy;
+  a.xz += b.xz;
+  a.yz += b.yz;
 }
 
 }  // namespace
 
-PlantDynamics::PlantDynamics(const models::RobotModel<double>& robot,
-                             double coulomb_velocity_scale)
-    : robot_(robot),
-      coulomb_velocity_scale_(coulomb_velocity_scale),
-      n_(robot.dof()),
-      bodies_(robot.dof()),
-      M_(robot.dof(), robot.dof()),
-      rhs_(robot.dof()) {
-  for (const auto& joint : robot.joints) identity_R_PJ_.push_back(joint.R_PJ.isIdentity(0.0));
+template <int N>
+PlantDynamicsN<N>::PlantDynamicsN(const models::RobotModel<double>& robot,
+                                  double coulomb_velocity_scale)
+    : robot_(robot), coulomb_velocity_scale_(coulomb_velocity_scale), n_(robot.dof()) {
+  if constexpr (N == Eigen::Dynamic) {
+    joints_.resize(n_);
+    bodies_.resize(n_);
+    factored_q_.resize(n_);
+    L_.resize(n_, n_);
+    rhs_.resize(n_);
+  } else if (n_ != N) {
+    throw std::invalid_argument("plant: a " + std::to_string(N) + "-joint plant for " +
+                                robot.name + ", which has " + std::to_string(n_) + " joints");
+  }
+  L_.setZero();
+  for (int i = 0; i < n_; ++i) {
+    const models::Joint<double>& joint = robot.joints[i];
+    const models::LinkInertial<double>& link = robot.links[i];
+    JointData& d = joints_[i];
+    d.revolute = joint.type == models::JointType::kRevolute;
+    d.identity_R_PJ = joint.R_PJ.isIdentity(0.0);
+    d.R_PJ = joint.R_PJ;
+    d.p_PJ = joint.p_PJ;
+    d.axis = joint.axis;
+    for (int k = 0; k < 3; ++k) {
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      if (joint.axis[a] == 0.0 && joint.axis[b] == 0.0 &&
+          (joint.axis[k] == 1.0 || joint.axis[k] == -1.0)) {
+        d.axis_index = k;
+        d.axis_sign = joint.axis[k];
+      }
+    }
+    d.mass = link.mass;
+    d.com = link.com;
+    d.inertia = link.inertia;
+    d.diagonal_inertia = link.inertia(0, 1) == 0.0 && link.inertia(0, 2) == 0.0 &&
+                         link.inertia(1, 2) == 0.0;
+    d.viscous = joint.viscous_friction;
+    d.coulomb = joint.coulomb_friction;
+  }
 }
 
-void PlantDynamics::Acceleration(const double* q, const double* qd, const double* tau,
-                                 double* qdd) {
-  const Eigen::Vector3d& gravity = robot_.gravity;
-  // Kinematics and mass properties about the base origin.
+template <int N>
+void PlantDynamicsN<N>::Kinematics(const double* q) {
+  const int n = size();
   Eigen::Matrix3d R_WP = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_WP = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n_; ++i) {
-    const models::Joint<double>& joint = robot_.joints[i];
+  for (int i = 0; i < n; ++i) {
+    const JointData& d = joints_[i];
     Body& b = bodies_[i];
-    const Eigen::Matrix3d R_WJ = identity_R_PJ_[i] ? R_WP : Eigen::Matrix3d(R_WP * joint.R_PJ);
-    b.o = p_WP + R_WP * joint.p_PJ;
-    b.z = R_WJ * joint.axis;
-    if (joint.type == models::JointType::kRevolute) {
-      b.R = R_WJ * Rotation(joint.axis, q[i]);
-      b.p = b.o;
-      b.Sw = b.z;
-      b.Sv = b.o.cross(b.z);
+    const Eigen::Vector3d o = p_WP + Times(R_WP, d.p_PJ);  // a point on the joint axis
+    Eigen::Matrix3d R = d.identity_R_PJ ? R_WP : Times(R_WP, d.R_PJ);  // R_WJ
+    const Eigen::Vector3d z =
+        d.axis_index >= 0 ? Eigen::Vector3d(d.axis_sign * R.col(d.axis_index)) : Times(R, d.axis);
+    Eigen::Vector3d p = o;
+    if (d.revolute) {
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      if (d.axis_index >= 0) {
+        // R_WJ · Rot(±e_k, q) only mixes the two columns orthogonal to e_k.
+        const int a = (d.axis_index + 1) % 3, bb = (d.axis_index + 2) % 3;
+        const double si = d.axis_sign * s;
+        const Eigen::Vector3d ca = R.col(a), cb = R.col(bb);
+        R.col(a) = c * ca + si * cb;
+        R.col(bb) = c * cb - si * ca;
+      } else {
+        // Rodrigues: I + sin q [k]× + (1 − cos q)[k]×² (as models::AxisRotation).
+        const Eigen::Vector3d& k = d.axis;
+        Eigen::Matrix3d K;
+        K << 0.0, -k.z(), k.y(), k.z(), 0.0, -k.x(), -k.y(), k.x(), 0.0;
+        const Eigen::Matrix3d K2 = Times(K, K);
+        R = Times(R, Eigen::Matrix3d(Eigen::Matrix3d::Identity() + s * K + (1.0 - c) * K2));
+      }
+      b.Sw = z;
+      b.Sv = o.cross(z);
     } else {
-      b.R = R_WJ;
-      b.p = b.o + b.z * q[i];
+      p += z * q[i];
       b.Sw.setZero();
-      b.Sv = b.z;
+      b.Sv = z;
     }
-    const models::LinkInertial<double>& link = robot_.links[i];
-    const Eigen::Vector3d c = b.p + b.R * link.com;
-    b.m = link.mass;
-    b.h = link.mass * c;
-    b.I = b.R * link.inertia * b.R.transpose() +
-          link.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-    R_WP = b.R;
-    p_WP = b.p;
+    const Eigen::Vector3d c = p + Times(R, d.com);
+    b.h = d.mass * c;
+    // I = R Ī Rᵀ + m(|c|² 1 − c cᵀ), the six entries only.
+    const Eigen::Matrix3d A =
+        d.diagonal_inertia ? Eigen::Matrix3d(R * d.inertia.diagonal().asDiagonal())
+                           : Times(R, d.inertia);
+    const auto entry = [&](int r, int s2) {
+      return A(r, 0) * R(s2, 0) + A(r, 1) * R(s2, 1) + A(r, 2) * R(s2, 2);
+    };
+    b.I.xx = entry(0, 0) + b.h.y() * c.y() + b.h.z() * c.z();
+    b.I.yy = entry(1, 1) + b.h.x() * c.x() + b.h.z() * c.z();
+    b.I.zz = entry(2, 2) + b.h.x() * c.x() + b.h.y() * c.y();
+    b.I.xy = entry(0, 1) - b.h.x() * c.y();
+    b.I.xz = entry(0, 2) - b.h.x() * c.z();
+    b.I.yz = entry(1, 2) - b.h.y() * c.z();
+    R_WP = R;
+    p_WP = p;
   }
+}
+
+template <int N>
+void PlantDynamicsN<N>::Composites() {
+  const int n = size();
+  for (int i = n - 1; i >= 0; --i) {
+    Body& b = bodies_[i];
+    b.mc = joints_[i].mass;
+    b.hc = b.h;
+    b.Ic = b.I;
+    if (i + 1 < n) {
+      const Body& child = bodies_[i + 1];
+      b.mc += child.mc;
+      b.hc += child.hc;
+      Add(b.Ic, child.Ic);
+    }
+  }
+}
+
+template <int N>
+void PlantDynamicsN<N>::FactorInertia(const double* q) {
+  const int n = size();
+  // Composite rigid-body inertia: M_ij = S_jᵀ (I^C_i S_i) for j ≤ i (lower triangle only).
+  for (int i = 0; i < n; ++i) {
+    const Body& b = bodies_[i];
+    const Eigen::Vector3d Fn = SymmetricTimes(b.Ic, b.Sw) + b.hc.cross(b.Sv);
+    const Eigen::Vector3d Ff = b.mc * b.Sv - b.hc.cross(b.Sw);
+    for (int j = 0; j <= i; ++j) L_(i, j) = bodies_[j].Sw.dot(Fn) + bodies_[j].Sv.dot(Ff);
+  }
+  // Cholesky M = L Lᵀ in place: plain loops beat Eigen's blocked LLT at these sizes.
+  for (int j = 0; j < n; ++j) {
+    double d = L_(j, j);
+    for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
+    if (!(d > 0.0)) {
+      factored_ = false;
+      throw std::runtime_error("plant: M(q) is not positive definite (a joint moves no mass?)");
+    }
+    const double l = std::sqrt(d);
+    L_(j, j) = l;
+    for (int i = j + 1; i < n; ++i) {
+      double v = L_(i, j);
+      for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k);
+      L_(i, j) = v / l;
+    }
+  }
+  for (int i = 0; i < n; ++i) factored_q_[i] = q[i];
+  factored_ = true;
+}
+
+template <int N>
+void PlantDynamicsN<N>::Solve(double* x) const {
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    double v = x[i];
+    for (int k = 0; k < i; ++k) v -= L_(i, k) * x[k];
+    x[i] = v / L_(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double v = x[i];
+    for (int k = i + 1; k < n; ++k) v -= L_(k, i) * x[k];
+    x[i] = v / L_(i, i);
+  }
+}
+
+template <int N>
+void PlantDynamicsN<N>::Acceleration(const double* q, const double* qd, const double* tau,
+                                     double* qdd) {
+  const int n = size();
+  Kinematics(q);
   // Newton–Euler at zero acceleration: bias C q̇ + g; gravity as an upward base acceleration.
   Eigen::Vector3d vw = Eigen::Vector3d::Zero(), vv = Eigen::Vector3d::Zero();
-  Eigen::Vector3d aw = Eigen::Vector3d::Zero(), av = -gravity;
-  for (int i = 0; i < n_; ++i) {
+  Eigen::Vector3d aw = Eigen::Vector3d::Zero(), av = -robot_.gravity;
+  for (int i = 0; i < n; ++i) {
     Body& b = bodies_[i];
+    const double m = joints_[i].mass;
     const Eigen::Vector3d jw = b.Sw * qd[i], jv = b.Sv * qd[i];
     vw += jw;
     vv += jv;
@@ -87,72 +221,54 @@ void PlantDynamics::Acceleration(const double* q, const double* qd, const double
     aw += vw.cross(jw);
     av += vw.cross(jv) + vv.cross(jw);
     // f = I a + v ×* (I v), with I s = (Ī ω + h × v, m v − h × ω)
-    const Eigen::Vector3d Ia_n = b.I * aw + b.h.cross(av);
-    const Eigen::Vector3d Ia_f = b.m * av - b.h.cross(aw);
-    const Eigen::Vector3d Iv_n = b.I * vw + b.h.cross(vv);
-    const Eigen::Vector3d Iv_f = b.m * vv - b.h.cross(vw);
-    b.fn = Ia_n + vw.cross(Iv_n) + vv.cross(Iv_f);
-    b.ff = Ia_f + vw.cross(Iv_f);
+    const Eigen::Vector3d Iv_n = SymmetricTimes(b.I, vw) + b.h.cross(vv);
+    const Eigen::Vector3d Iv_f = m * vv - b.h.cross(vw);
+    b.fn = SymmetricTimes(b.I, aw) + b.h.cross(av) + vw.cross(Iv_n) + vv.cross(Iv_f);
+    b.ff = m * av - b.h.cross(aw) + vw.cross(Iv_f);
   }
-  for (int i = n_ - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies_[i];
-    b.mc = b.m;
-    b.hc = b.h;
-    b.Ic = b.I;
-    if (i + 1 < n_) {
-      const Body& child = bodies_[i + 1];
-      b.fn += child.fn;
-      b.ff += child.ff;
-      b.mc += child.mc;
-      b.hc += child.hc;
-      b.Ic += child.Ic;
+    if (i + 1 < n) {
+      b.fn += bodies_[i + 1].fn;
+      b.ff += bodies_[i + 1].ff;
     }
-    double friction = robot_.joints[i].viscous_friction * qd[i];
-    const double fc = robot_.joints[i].coulomb_friction;
-    if (fc != 0.0) {
-      friction += fc * (coulomb_velocity_scale_ > 0.0 ? std::tanh(qd[i] / coulomb_velocity_scale_)
-                                                      : static_cast<double>((qd[i] > 0.0) -
-                                                                            (qd[i] < 0.0)));
+    const JointData& d = joints_[i];
+    double friction = d.viscous * qd[i];
+    if (d.coulomb != 0.0) {
+      friction += d.coulomb * (coulomb_velocity_scale_ > 0.0
+                                   ? std::tanh(qd[i] / coulomb_velocity_scale_)
+                                   : static_cast<double>((qd[i] > 0.0) - (qd[i] < 0.0)));
     }
-    rhs_[i] = tau[i] - (b.Sw.dot(b.fn) + b.Sv.dot(b.ff)) - friction;
+    qdd[i] = tau[i] - (b.Sw.dot(b.fn) + b.Sv.dot(b.ff)) - friction;
   }
-  // Composite rigid-body inertia: M_ij = S_jᵀ (I^C_i S_i) for j ≤ i.
-  for (int i = 0; i < n_; ++i) {
-    const Body& b = bodies_[i];
-    const Eigen::Vector3d Fn = b.Ic * b.Sw + b.hc.cross(b.Sv);
-    const Eigen::Vector3d Ff = b.mc * b.Sv - b.hc.cross(b.Sw);
-    for (int j = 0; j <= i; ++j) {
-      const double Mij = bodies_[j].Sw.dot(Fn) + bodies_[j].Sv.dot(Ff);
-      M_(i, j) = Mij;
-      M_(j, i) = Mij;
-    }
-  }
-  // Cholesky M = L Lᵀ in place (lower triangle), then two triangular solves: plain loops beat
-  // Eigen's blocked dynamic-size LLT at these sizes.
-  for (int j = 0; j < n_; ++j) {
-    double d = M_(j, j);
-    for (int k = 0; k < j; ++k) d -= M_(j, k) * M_(j, k);
-    if (!(d > 0.0)) {
-      throw std::runtime_error("plant: M(q) is not positive definite (a joint moves no mass?)");
-    }
-    const double l = std::sqrt(d);
-    M_(j, j) = l;
-    for (int i = j + 1; i < n_; ++i) {
-      double v = M_(i, j);
-      for (int k = 0; k < j; ++k) v -= M_(i, k) * M_(j, k);
-      M_(i, j) = v / l;
-    }
-  }
-  for (int i = 0; i < n_; ++i) {
-    double v = rhs_[i];
-    for (int k = 0; k < i; ++k) v -= M_(i, k) * qdd[k];
-    qdd[i] = v / M_(i, i);
-  }
-  for (int i = n_ - 1; i >= 0; --i) {
-    double v = qdd[i];
-    for (int k = i + 1; k < n_; ++k) v -= M_(k, i) * qdd[k];
-    qdd[i] = v / M_(i, i);
-  }
+  Composites();
+  FactorInertia(q);
+  Solve(qdd);
 }
+
+template <int N>
+void PlantDynamicsN<N>::AddAccelerationChange(const double* q, const double* delta_tau,
+                                              double* qdd) {
+  const int n = size();
+  bool same = factored_;
+  for (int i = 0; same && i < n; ++i) same = factored_q_[i] == q[i];
+  if (!same) {
+    Kinematics(q);
+    Composites();
+    FactorInertia(q);
+  }
+  for (int i = 0; i < n; ++i) rhs_[i] = delta_tau[i];
+  Solve(rhs_.data());
+  for (int i = 0; i < n; ++i) qdd[i] += rhs_[i];
+}
+
+template class PlantDynamicsN<Eigen::Dynamic>;
+template class PlantDynamicsN<1>;
+template class PlantDynamicsN<2>;
+template class PlantDynamicsN<3>;
+template class PlantDynamicsN<4>;
+template class PlantDynamicsN<5>;
+template class PlantDynamicsN<6>;
+template class PlantDynamicsN<7>;
 
 }  // namespace robocert::analysis

@@ -1,11 +1,13 @@
 #include "analysis/simulator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <boost/numeric/odeint.hpp>
@@ -25,12 +27,14 @@ std::string Field(const std::string& name, double value, const std::string& rule
   return out.str();
 }
 
-// The parts of the loop shared by the sampled and the continuous simulation.
+// The parts of the loop shared by the sampled and the continuous simulation: measurement,
+// control, saturation and recording. The plant is not here: the sampled loop uses a
+// fixed-size one.
 class Loop {
  public:
   Loop(const models::RobotModel<double>& robot, const controllers::Controller& controller,
        const Task& task, const SimulatorOptions& options)
-      : plant_(PlantModel(robot, options), options.coulomb_velocity_scale),
+      : plant_model_(PlantModel(robot, options)),
         controller_(controller),
         task_(task),
         options_(options),
@@ -42,26 +46,26 @@ class Loop {
     for (int i = 0; i < n_; ++i) {
       limit_[i] = options.saturation ? robot.joints[i].effort_limit
                                      : std::numeric_limits<double>::infinity();
+      revolute_.push_back(robot.joints[i].type == models::JointType::kRevolute);
     }
+    input_.q.resize(n_);
+    input_.qd.resize(n_);
     input_.qd_d = Eigen::VectorXd::Zero(n_);
     tau_.assign(n_, 0.0);
   }
 
   int n() const { return n_; }
-  PlantDynamics& plant() { return plant_; }
+  const models::RobotModel<double>& plant_model() const { return plant_model_; }
   std::vector<double>& tau() { return tau_; }
 
-  // Encoder quantization of revolute joints: q_meas = Δ round(q / Δ).
-  Eigen::VectorXd Measure(const double* q) const {
-    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(q, n_);
+  // Encoder quantization of revolute joints: q_meas = Δ round(q / Δ), written into `out`.
+  void Measure(const double* q, Eigen::VectorXd& out) const {
+    out = Eigen::Map<const Eigen::VectorXd>(q, n_);
     if (quantum_ > 0.0) {
       for (int i = 0; i < n_; ++i) {
-        if (plant_.robot().joints[i].type == models::JointType::kRevolute) {
-          out[i] = quantum_ * std::round(out[i] / quantum_);
-        }
+        if (revolute_[i]) out[i] = quantum_ * std::round(out[i] / quantum_);
       }
     }
-    return out;
   }
 
   // Evaluates the controller on input_ (already filled) and stores τ_cmd and saturated τ.
@@ -102,12 +106,13 @@ class Loop {
   const SimulatorOptions& options() const { return options_; }
 
  private:
-  PlantDynamics plant_;
+  models::RobotModel<double> plant_model_;
   const controllers::Controller& controller_;
   const Task& task_;
   const SimulatorOptions& options_;
   int n_;
   Eigen::VectorXd limit_;
+  std::vector<bool> revolute_;
   double quantum_;
   controllers::ControllerInput input_;
   std::vector<double> tau_;
@@ -117,7 +122,22 @@ class Loop {
 // Number of whole periods of length h in [0, T] (tolerating rounding of T/h).
 int Periods(double T, double h) { return static_cast<int>(std::floor(T / h + 1e-9)); }
 
+// The integrator's state (q, q̇): a std::array for a fixed number of joints, so that odeint's
+// algebra works on the stack.
+template <int N>
+using SampledState =
+    std::conditional_t<N == Eigen::Dynamic, std::vector<double>, std::array<double, 2 * N>>;
+
+// Sampled-data control with zero-order hold, for a robot with N joints (Eigen::Dynamic: any).
+//
+// dopri5 runs one controlled step sequence per period, from the period's start to its end, with
+// the step size carried over. It is first-same-as-last: the derivative at the end of a period is
+// the derivative at the start of the next, except that τ jumps there. As q̈ is affine in τ, the
+// new derivative is the old one plus M(q)⁻¹ Δτ, with M factored at that very state by the last
+// stage (PlantDynamicsN::AddAccelerationChange): six evaluations per period instead of seven.
+template <int N>
 SimulationTrace SimulateSampled(Loop& loop) {
+  using State = SampledState<N>;
   const int n = loop.n();
   const SimulatorOptions& options = loop.options();
   const Task& task = loop.task();
@@ -125,17 +145,24 @@ SimulationTrace SimulateSampled(Loop& loop) {
   const int K = Periods(task.duration, T);
   SimulationTrace trace = loop.Allocate(K + 1);
 
-  State x(2 * n);
+  State x{}, dxdt{};
+  if constexpr (N == Eigen::Dynamic) {
+    x.assign(2 * n, 0.0);
+    dxdt.assign(2 * n, 0.0);
+  }
   for (int i = 0; i < n; ++i) {
     x[i] = task.q0[i];
     x[n + i] = task.qd0[i];
   }
   Eigen::VectorXd z = loop.controller().InitialState();
   SampledVelocityEstimator estimator(options.velocity, T);
-  estimator.Reset(loop.Measure(x.data()));
+  controllers::ControllerInput& input = loop.input();
+  loop.Measure(x.data(), input.q);
+  estimator.Reset(input.q);
 
   std::vector<double>& tau = loop.tau();
-  PlantDynamics& plant = loop.plant();
+  std::vector<double> tau_previous(n, 0.0), delta_tau(n, 0.0);
+  PlantDynamicsN<N> plant(loop.plant_model(), options.coulomb_velocity_scale);
   const auto rhs = [&](const State& s, State& ds, double /*t*/) {
     for (int i = 0; i < n; ++i) ds[i] = s[n + i];
     plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
@@ -145,13 +172,13 @@ SimulationTrace SimulateSampled(Loop& loop) {
   odeint::runge_kutta4<State> rk4;
   const int rk4_substeps = std::max(1, static_cast<int>(std::ceil(T / options.rk4_step - 1e-9)));
   double dt = T;  // dopri5's step suggestion, carried from period to period
+  bool have_derivative = false;
 
-  controllers::ControllerInput& input = loop.input();
   for (int k = 0; k <= K; ++k) {
     const double t_k = k * T;
     input.t = t_k;
-    input.q = loop.Measure(x.data());
-    input.qd = estimator.Estimate(input.q, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n));
+    loop.Measure(x.data(), input.q);
+    estimator.Estimate(input.q, Eigen::Map<const Eigen::VectorXd>(x.data() + n, n), input.qd);
     input.q_d = task.DesiredAt(t_k);
     input.z = z;
     loop.Control();
@@ -166,13 +193,20 @@ SimulationTrace SimulateSampled(Loop& loop) {
       for (int j = 0; j < rk4_substeps; ++j, t += h) rk4.do_step(rhs, x, t, h);
       continue;
     }
-    controlled.reset();  // τ jumped: the first-same-as-last derivative is stale
+    if (!have_derivative) {
+      rhs(x, dxdt, t_k);
+      have_derivative = true;
+    } else {
+      for (int i = 0; i < n; ++i) delta_tau[i] = tau[i] - tau_previous[i];
+      plant.AddAccelerationChange(x.data(), delta_tau.data(), dxdt.data() + n);
+    }
+    tau_previous = tau;
     double t = t_k;
     const double t_end = t_k + T;
     while (t_end - t > 1e-14 * std::max(1.0, t_end)) {
       double h = std::min(dt, t_end - t);
       const bool truncated = h < dt;
-      if (controlled.try_step(rhs, x, t, h) == odeint::success) {
+      if (controlled.try_step(rhs, x, dxdt, t, h) == odeint::success) {
         if (!truncated || h > dt) dt = h;
       } else {
         dt = h;
@@ -184,6 +218,16 @@ SimulationTrace SimulateSampled(Loop& loop) {
     }
   }
   return trace;
+}
+
+// Dispatches to the fixed-size sampled loop for n ≤ kMaxFixedPlantDof.
+template <int N = 1>
+SimulationTrace SimulateSampledFixed(Loop& loop) {
+  if constexpr (N > kMaxFixedPlantDof) {
+    return SimulateSampled<Eigen::Dynamic>(loop);
+  } else {
+    return loop.n() == N ? SimulateSampled<N>(loop) : SimulateSampledFixed<N + 1>(loop);
+  }
 }
 
 SimulationTrace SimulateContinuous(Loop& loop) {
@@ -204,7 +248,8 @@ SimulationTrace SimulateContinuous(Loop& loop) {
   const Eigen::VectorXd z0 = controller.InitialState();
   for (int i = 0; i < m; ++i) x[2 * n + i] = z0[i];
   if (filter) {
-    const Eigen::VectorXd q_meas = loop.Measure(x.data());
+    Eigen::VectorXd q_meas(n);
+    loop.Measure(x.data(), q_meas);
     for (int i = 0; i < n; ++i) x[2 * n + m + i] = q_meas[i];
   }
 
@@ -213,7 +258,7 @@ SimulationTrace SimulateContinuous(Loop& loop) {
   // Fills input_ from the full state and evaluates the controller (τ in loop.tau()).
   const auto control = [&](const State& s, double t) {
     input.t = t;
-    input.q = loop.Measure(s.data());
+    loop.Measure(s.data(), input.q);
     if (filter) {
       input.qd = gain * (input.q - Eigen::Map<const Eigen::VectorXd>(s.data() + 2 * n + m, n));
     } else {
@@ -224,7 +269,7 @@ SimulationTrace SimulateContinuous(Loop& loop) {
     loop.Control();
   };
   std::vector<double>& tau = loop.tau();
-  PlantDynamics& plant = loop.plant();
+  PlantDynamics plant(loop.plant_model(), options.coulomb_velocity_scale);
   const auto rhs = [&](const State& s, State& ds, double t) {
     control(s, t);
     for (int i = 0; i < n; ++i) ds[i] = s[n + i];
@@ -366,7 +411,7 @@ SimulationTrace Simulate(const models::RobotModel<double>& robot,
                                 std::to_string(n));
   }
   Loop loop(robot, controller, task, options);
-  return options.control_period > 0.0 ? SimulateSampled(loop) : SimulateContinuous(loop);
+  return options.control_period > 0.0 ? SimulateSampledFixed(loop) : SimulateContinuous(loop);
 }
 
 }  // namespace robocert::analysis

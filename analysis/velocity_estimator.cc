@@ -37,22 +37,29 @@ void SampledVelocityEstimator::Reset(const Eigen::VectorXd& q0) { state_ = q0; }
 
 Eigen::VectorXd SampledVelocityEstimator::Estimate(const Eigen::VectorXd& q_measured,
                                                    const Eigen::VectorXd& qd_true) {
+  Eigen::VectorXd estimate(q_measured.size());
+  Estimate(q_measured, qd_true, estimate);
+  return estimate;
+}
+
+void SampledVelocityEstimator::Estimate(const Eigen::VectorXd& q_measured,
+                                        const Eigen::Ref<const Eigen::VectorXd>& qd_true,
+                                        Eigen::VectorXd& estimate) {
   switch (options_.type) {
     case VelocityEstimatorType::kExact:
-      return qd_true;
-    case VelocityEstimatorType::kBackwardDifference: {
-      Eigen::VectorXd v = (q_measured - state_) / period_;
+      estimate = qd_true;
+      return;
+    case VelocityEstimatorType::kBackwardDifference:
+      estimate = (q_measured - state_) / period_;
       state_ = q_measured;
-      return v;
-    }
+      return;
     case VelocityEstimatorType::kFilter:
-    case VelocityEstimatorType::kUnitGainFilter: {
-      Eigen::VectorXd v = options_.Gain() * (q_measured - state_);
+    case VelocityEstimatorType::kUnitGainFilter:
+      estimate = options_.Gain() * (q_measured - state_);
       state_ = decay_ * state_ + (1.0 - decay_) * q_measured;
-      return v;
-    }
+      return;
   }
-  return qd_true;
+  estimate = qd_true;
 }
 
 }  // namespace robocert::analysis

@@ -48,6 +48,9 @@ class SampledVelocityEstimator {
   /// The estimate at this sample from the measured positions and (for kExact) the true q̇;
   /// advances the internal state to the next sample.
   Eigen::VectorXd Estimate(const Eigen::VectorXd& q_measured, const Eigen::VectorXd& qd_true);
+  /// The same, written into `estimate` (no allocation once it has size n).
+  void Estimate(const Eigen::VectorXd& q_measured, const Eigen::Ref<const Eigen::VectorXd>& qd_true,
+                Eigen::VectorXd& estimate);
 
  private:
   VelocityEstimatorOptions options_;

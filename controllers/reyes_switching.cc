@@ -6,8 +6,29 @@
 #include "controllers/gain_checks.h"
 #include "controllers/reyes_shape.h"
 #include "models/gravity.h"
+#include "models/kinematics.h"
 
 namespace robocert::controllers {
+namespace {
+
+// f = k sinh(λ e) while |k sinh(λ e)| < σ, else k tanh(λ e): one component of (10).
+double SwitchingTerm(double k, double lambda, double sigma, double e) {
+  const double x = lambda * e;
+  const double f_sinh = k * std::sinh(x);
+  return std::abs(f_sinh) >= sigma ? k * std::tanh(x) : f_sinh;
+}
+
+// ∫₀^e SwitchingTerm(k, λ, σ, s) ds, in closed form on each branch.
+double SwitchingPotential(double k, double lambda, double sigma, double e) {
+  const double x = lambda * std::abs(e);
+  const double x_switch = std::asinh(sigma / k);  // k sinh(x_switch) = σ
+  if (x < x_switch) return k / lambda * ShapePotential(ReyesShape::kSinh, x);
+  return k / lambda *
+         (ShapePotential(ReyesShape::kSinh, x_switch) + ShapePotential(ReyesShape::kTanh, x) -
+          ShapePotential(ReyesShape::kTanh, x_switch));
+}
+
+}  // namespace
 
 std::string Validate(const ReyesSwitchingParameters& parameters, int n, const std::string& prefix) {
   if (std::string m = CheckGains(parameters.Kp, n, prefix + ".kp", true); !m.empty()) return m;
@@ -29,9 +50,8 @@ ReyesSwitching::ReyesSwitching(ReyesSwitchingParameters parameters,
 Eigen::VectorXd ReyesSwitching::Proportional(const Eigen::VectorXd& q_tilde) const {
   Eigen::VectorXd f(q_tilde.size());
   for (Eigen::Index i = 0; i < q_tilde.size(); ++i) {
-    const double x = parameters_.lambda[i] * q_tilde[i];
-    const double f_sinh = parameters_.Kp[i] * std::sinh(x);
-    f[i] = std::abs(f_sinh) >= parameters_.sigma[i] ? parameters_.Kp[i] * std::tanh(x) : f_sinh;
+    f[i] = SwitchingTerm(parameters_.Kp[i], parameters_.lambda[i], parameters_.sigma[i],
+                         q_tilde[i]);
   }
   return f;
 }
@@ -45,17 +65,69 @@ Eigen::VectorXd ReyesSwitching::Torque(const ControllerInput& input) const {
 double ReyesSwitching::Potential(const Eigen::VectorXd& q_tilde) const {
   double U = 0.0;
   for (Eigen::Index i = 0; i < q_tilde.size(); ++i) {
-    const double k = parameters_.Kp[i];
-    const double lambda = parameters_.lambda[i];
-    const double x = lambda * std::abs(q_tilde[i]);
-    const double x_switch = std::asinh(parameters_.sigma[i] / k);  // k sinh(x_switch) = σ
-    if (x < x_switch) {
-      U += k / lambda * ShapePotential(ReyesShape::kSinh, x);
-    } else {
-      U += k / lambda *
-           (ShapePotential(ReyesShape::kSinh, x_switch) + ShapePotential(ReyesShape::kTanh, x) -
-            ShapePotential(ReyesShape::kTanh, x_switch));
-    }
+    U += SwitchingPotential(parameters_.Kp[i], parameters_.lambda[i], parameters_.sigma[i],
+                            q_tilde[i]);
+  }
+  return U;
+}
+
+std::string Validate(const ReyesSwitchingTaskParameters& parameters, int n,
+                     const std::string& prefix) {
+  if (std::string m = CheckGains(parameters.Kp, 3, prefix + ".kp", true); !m.empty()) return m;
+  if (std::string m = CheckGains(parameters.lambda, 3, prefix + ".lambda", true); !m.empty()) {
+    return m;
+  }
+  if (std::string m = CheckGains(parameters.sigma, 3, prefix + ".sigma", true); !m.empty()) {
+    return m;
+  }
+  if (std::string m = CheckGains(parameters.Kv, n, prefix + ".kv", true); !m.empty()) return m;
+  if (parameters.target && !parameters.target->allFinite()) {
+    return prefix + ".target = " + FormatVector(*parameters.target) + ": must be finite [m]";
+  }
+  return "";
+}
+
+ReyesSwitchingTaskSpace::ReyesSwitchingTaskSpace(ReyesSwitchingTaskParameters parameters,
+                                                 models::RobotModel<double> model,
+                                                 bool gravity_compensation)
+    : parameters_(std::move(parameters)),
+      model_(std::move(model)),
+      gravity_compensation_(gravity_compensation) {
+  if (const std::string m = Validate(parameters_, model_.dof(), "reyes-switching-task");
+      !m.empty()) {
+    throw std::invalid_argument(m);
+  }
+}
+
+Eigen::Vector3d ReyesSwitchingTaskSpace::Target(const Eigen::VectorXd& q_d) const {
+  return parameters_.target ? *parameters_.target : models::TipPosition(model_, q_d);
+}
+
+Eigen::Vector3d ReyesSwitchingTaskSpace::Force(const Eigen::Vector3d& x_tilde) const {
+  Eigen::Vector3d f;
+  for (int c = 0; c < 3; ++c) {
+    f[c] = SwitchingTerm(parameters_.Kp[c], parameters_.lambda[c], parameters_.sigma[c],
+                         x_tilde[c]);
+  }
+  return f;
+}
+
+Eigen::VectorXd ReyesSwitchingTaskSpace::Torque(const ControllerInput& input) const {
+  const Eigen::Vector3d x_tilde = Target(input.q_d) - models::TipPosition(model_, input.q);
+  const Eigen::MatrixXd J = models::TipJacobian(model_, input.q);
+  Eigen::VectorXd tau = J.topRows<3>().transpose() * Force(x_tilde);
+  tau -= parameters_.Kv.cwiseProduct(input.qd);
+  if (gravity_compensation_) tau += models::Gravity(model_, input.q);
+  return tau;
+}
+
+double ReyesSwitchingTaskSpace::Potential(const Eigen::VectorXd& q,
+                                          const Eigen::VectorXd& q_d) const {
+  const Eigen::Vector3d x_tilde = Target(q_d) - models::TipPosition(model_, q);
+  double U = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    U += SwitchingPotential(parameters_.Kp[c], parameters_.lambda[c], parameters_.sigma[c],
+                            x_tilde[c]);
   }
   return U;
 }

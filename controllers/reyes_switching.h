@@ -2,7 +2,8 @@
 /// @file
 /// The sinh/tanh switching law (10) of Reyes et al., in joint space (J = I, R(θ) = I):
 /// f_i = k_pi sinh(λ_i q̃_i) while |k_pi sinh(λ_i q̃_i)| < σ_i, else k_pi tanh(λ_i q̃_i);
-/// τ = f − Kv q̇ + ĝ(q).
+/// τ = f − Kv q̇ + ĝ(q); and in task space, with the tool Jacobian as in Remark III:
+/// τ = J_A(q)ᵀ f(x̃) − Kv q̇ + ĝ(q), x̃ = x_d − x(q), x = TipPosition.
 
 #include <optional>
 #include <string>
@@ -44,6 +45,49 @@ class ReyesSwitching final : public Controller {
  private:
   ReyesSwitchingParameters parameters_;
   std::optional<models::RobotModel<double>> gravity_model_;
+};
+
+/// Parameters of law (10) in task space, per base axis x, y, z, in SI.
+struct ReyesSwitchingTaskParameters {
+  Eigen::Vector3d Kp{Eigen::Vector3d::Zero()};      ///< [N], > 0
+  Eigen::Vector3d lambda{Eigen::Vector3d::Ones()};  ///< Λ [1/m], > 0
+  Eigen::Vector3d sigma{Eigen::Vector3d::Zero()};   ///< σ⁺ of |k_pc sinh(λ_c x̃_c)| [N], > 0
+  Eigen::VectorXd Kv;  ///< joint damping [N·m·s/rad], size n, > 0
+  /// x_d in the base frame [m]; std::nullopt: x_d = TipPosition(q_d).
+  std::optional<Eigen::Vector3d> target;
+};
+
+/// Empty when valid; else names `prefix`.kp, .lambda, .sigma, .kv or .target.
+std::string Validate(const ReyesSwitchingTaskParameters& parameters, int n,
+                     const std::string& prefix);
+
+/// Law (10) with the tool Jacobian J_A = ∂x/∂q (rows 0–2 of models::TipJacobian) in place of
+/// J = I. Each f_c depends on x̃_c only, so U(q) = Σ_c ∫₀^{x̃_c(q)} f_c is continuous, and
+/// V = ½q̇ᵀMq̇ + U does not increase along the closed loop (τ − ĝ = −∂U/∂q − Kv q̇). U is
+/// positive definite in x̃, not in q: away from singular J_A the equilibria are the q with
+/// x(q) = x_d, which for a redundant or two-solution arm form more than one point.
+class ReyesSwitchingTaskSpace final : public Controller {
+ public:
+  /// Kinematics (and ĝ when `gravity_compensation`) come from `model`, the controller's model.
+  /// @throws std::invalid_argument on invalid parameters.
+  ReyesSwitchingTaskSpace(ReyesSwitchingTaskParameters parameters,
+                          models::RobotModel<double> model, bool gravity_compensation);
+
+  std::string Name() const override { return "reyes-switching-task"; }
+  int dof() const override { return model_.dof(); }
+  Eigen::VectorXd Torque(const ControllerInput& input) const override;
+
+  /// x_d for a desired joint position q_d [m].
+  Eigen::Vector3d Target(const Eigen::VectorXd& q_d) const;
+  /// The task-space force f(x̃) of (10) [N].
+  Eigen::Vector3d Force(const Eigen::Vector3d& x_tilde) const;
+  /// U = Σ_c ∫₀^{x̃_c} f_c(s) ds [J], with x̃ = Target(q_d) − x(q).
+  double Potential(const Eigen::VectorXd& q, const Eigen::VectorXd& q_d) const;
+
+ private:
+  ReyesSwitchingTaskParameters parameters_;
+  models::RobotModel<double> model_;
+  bool gravity_compensation_;
 };
 
 }  // namespace robocert::controllers

@@ -19,6 +19,7 @@
 #include "controllers/reyes_switching.h"
 #include "models/forward_dynamics.h"
 #include "models/inertia.h"
+#include "models/kinematics.h"
 #include "tests/analysis/meza_gains.h"
 #include "tests/support/test_robots.h"
 
@@ -60,6 +61,43 @@ TEST(PlantDynamics, AgreesWithModelsForwardDynamics) {
       EXPECT_LT((qdd - expected).norm(), 1e-9 * (1 + expected.norm()));
     }
   }
+}
+
+// The fixed-size plants agree with the dynamic one, and the τ-update of q̈ (used by the sampled
+// dopri5 loop at every period) equals a fresh evaluation with the new τ, from the cached factor
+// of M and from a fresh one.
+template <int N>
+void ExpectFixedPlantAgrees(const models::RobotModel<double>& robot, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  PlantDynamics dynamic(robot);
+  PlantDynamicsN<N> fixed(robot);
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(N, [&] { return u(rng); });
+    const Eigen::VectorXd qd = Eigen::VectorXd::NullaryExpr(N, [&] { return u(rng); });
+    const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(N, [&] { return 5 * u(rng); });
+    const Eigen::VectorXd dtau = Eigen::VectorXd::NullaryExpr(N, [&] { return 5 * u(rng); });
+    const Eigen::VectorXd tau2 = tau + dtau;
+    Eigen::VectorXd a(N), b(N), c(N), d(N);
+    dynamic.Acceleration(q.data(), qd.data(), tau.data(), a.data());
+    fixed.Acceleration(q.data(), qd.data(), tau.data(), b.data());
+    EXPECT_LT((a - b).norm(), 1e-12 * (1 + a.norm()));
+    fixed.Acceleration(q.data(), qd.data(), tau2.data(), c.data());
+    fixed.AddAccelerationChange(q.data(), dtau.data(), b.data());  // cached factor
+    EXPECT_LT((b - c).norm(), 1e-10 * (1 + c.norm()));
+    d = a;
+    const Eigen::VectorXd q_other = q.array() + 0.5;
+    dynamic.Acceleration(q_other.data(), qd.data(), tau.data(), c.data());
+    dynamic.AddAccelerationChange(q.data(), dtau.data(), d.data());  // must refactor at q
+    fixed.Acceleration(q.data(), qd.data(), tau2.data(), c.data());
+    EXPECT_LT((d - c).norm(), 1e-10 * (1 + c.norm()));
+  }
+}
+
+TEST(PlantDynamics, FixedSizePlantsAndTheTorqueUpdateAgree) {
+  std::mt19937 rng(3);
+  ExpectFixedPlantAgrees<2>(testing::CiceseArm(), rng);
+  ExpectFixedPlantAgrees<5>(testing::RandomChain(5, rng, 2), rng);
+  EXPECT_THROW(PlantDynamicsN<3>(testing::CiceseArm()), std::invalid_argument);
 }
 
 TEST(Simulator, PdGravityConvergesFor50RandomGainPairs) {
@@ -135,6 +173,27 @@ TEST(Simulator, ReyesLyapunovFunctionDoesNotIncreaseAlongPdFamilySimulations) {
                                 [&](const Eigen::VectorXd& q) { return law.Potential(q, q_d); },
                                 law.Name());
   }
+}
+
+// Law (10) in task space: V = ½q̇ᵀMq̇ + U(x̃(q)) does not increase and the tool reaches its
+// target (the arm starts on the elbow side of q_d, so it reaches q_d itself).
+TEST(Simulator, TaskSpaceSwitchingLawDrivesTheToolToItsTarget) {
+  const auto robot = testing::CiceseArm();
+  const Task task = SetpointTask(kSetpoint, 4.0, Eigen::Vector2d(0.2, 0.6));
+  const Eigen::VectorXd q_d = kSetpoint;
+  controllers::ReyesSwitchingTaskParameters p;
+  p.Kp = Eigen::Vector3d(400, 400, 400);
+  p.lambda = Eigen::Vector3d(4, 4, 4);
+  p.sigma = Eigen::Vector3d(200, 200, 200);
+  p.Kv = Eigen::Vector2d(40, 2);
+  const controllers::ReyesSwitchingTaskSpace law(p, robot, true);
+  const SimulationTrace trace = Simulate(robot, law, task, Ideal());
+  ExpectNonIncreasingLyapunov(robot, trace,
+                              [&](const Eigen::VectorXd& q) { return law.Potential(q, q_d); },
+                              law.Name());
+  const Eigen::VectorXd q_end = trace.q.col(trace.samples() - 1);
+  EXPECT_LT((models::TipPosition(robot, q_end) - models::TipPosition(robot, q_d)).norm(), 1e-4);
+  EXPECT_LT((q_end - q_d).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 TEST(Simulator, LinearPidRemovesTheSteadyStateErrorPdWithoutGravityLeaves) {
