@@ -1,0 +1,146 @@
+#include "analysis/basin.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "analysis/task.h"
+
+namespace robocert::analysis {
+namespace {
+
+template <typename Value>
+std::string Field(const std::string& name, const Value& value, const std::string& rule) {
+  std::ostringstream out;
+  out << name << " = " << value << ": " << rule;
+  return out.str();
+}
+
+}  // namespace
+
+std::string Validate(const BasinOptions& o, int n) {
+  if (o.joint_i < 0 || o.joint_i >= n || o.joint_j < 0 || o.joint_j >= n) {
+    return Field("--slice", std::to_string(o.joint_i + 1) + "," + std::to_string(o.joint_j + 1),
+                 "joint numbers must be in 1.." + std::to_string(n) + " (the robot's joints)");
+  }
+  if (o.joint_i == o.joint_j) {
+    return Field("--slice", std::to_string(o.joint_i + 1) + "," + std::to_string(o.joint_j + 1),
+                 "needs two different joints");
+  }
+  if (o.grid < 3) return Field("--grid", o.grid, "must be at least 3 points per axis");
+  if (o.grid > 2001) return Field("--grid", o.grid, "must be at most 2001 points per axis");
+  if (!(o.range > 0.0) || !std::isfinite(o.range)) {
+    return Field("--range-deg", o.range * 180.0 / std::numbers::pi, "must be a finite angle > 0");
+  }
+  if (!(o.horizon > 0.0) || !std::isfinite(o.horizon)) {
+    return Field("--horizon", o.horizon, "must be a finite time > 0 s");
+  }
+  if (!(o.position_tolerance > 0.0) || !std::isfinite(o.position_tolerance)) {
+    return Field("--tolerance-deg", o.position_tolerance * 180.0 / std::numbers::pi,
+                 "must be a finite angle > 0");
+  }
+  if (!(o.velocity_tolerance > 0.0) || !std::isfinite(o.velocity_tolerance)) {
+    return Field("velocity_tolerance", o.velocity_tolerance, "must be finite and > 0 rad/s");
+  }
+  if (o.threads < 0) return Field("--threads", o.threads, "must be >= 0 (0: all cores)");
+  return "";
+}
+
+BasinResult ComputeBasin(const models::RobotModel<double>& robot,
+                         const controllers::Controller& controller, const Eigen::VectorXd& q_d,
+                         const SimulatorOptions& simulation, const BasinOptions& options) {
+  const int n = robot.dof();
+  if (const std::string m = Validate(options, n); !m.empty()) throw std::invalid_argument(m);
+  if (q_d.size() != n || !q_d.allFinite()) {
+    throw std::invalid_argument("basin: the set-point must have " + std::to_string(n) +
+                                " finite joint positions");
+  }
+  if (controller.dof() != n) {
+    throw std::invalid_argument("basin: controller " + controller.Name() + " is for " +
+                                std::to_string(controller.dof()) + " joints, the robot has " +
+                                std::to_string(n));
+  }
+  // Options and task are checked once here, so that a failure inside a trajectory can only
+  // come from the closed loop itself.
+  if (const std::string m = Validate(simulation, n); !m.empty()) throw std::invalid_argument(m);
+
+  BasinResult result;
+  result.options = options;
+  result.setpoint = q_d;
+  const int grid = options.grid;
+  result.cell = 2.0 * options.range / (grid - 1);
+  result.axis = Eigen::VectorXd::LinSpaced(grid, -options.range, options.range);
+  const int points = grid * grid;
+  result.converged.assign(points, 0);
+  result.failed.assign(points, 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  result.final_error.assign(points, inf);
+  result.final_velocity.assign(points, inf);
+
+  const auto simulate_point = [&](int index) {
+    const int a = index % grid, b = index / grid;
+    Eigen::VectorXd q0 = q_d;
+    q0[options.joint_i] -= result.axis[a];  // q̃ = q_d − q
+    q0[options.joint_j] -= result.axis[b];
+    const Task task = SetpointTask(q_d, options.horizon, q0);
+    try {
+      const SimulationTrace trace = Simulate(robot, controller, task, simulation);
+      const int last = trace.samples() - 1;
+      const double e = (q_d - trace.q.col(last)).cwiseAbs().maxCoeff();
+      const double v = trace.qd.col(last).cwiseAbs().maxCoeff();
+      if (std::isfinite(e) && std::isfinite(v)) {
+        result.final_error[index] = e;
+        result.final_velocity[index] = v;
+        result.converged[index] =
+            e <= options.position_tolerance && v <= options.velocity_tolerance ? 1 : 0;
+      } else {
+        result.failed[index] = 1;
+      }
+    } catch (const std::runtime_error&) {
+      result.failed[index] = 1;  // the integrator gave up or the torque was not finite
+    }
+  };
+  const int threads =
+      options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, points, 1),
+                      [&](const tbb::blocked_range<int>& range) {
+                        for (int index = range.begin(); index != range.end(); ++index) {
+                          simulate_point(index);
+                        }
+                      });
+  });
+
+  for (char c : result.converged) result.converged_count += c;
+  result.region = CellUnionPolygons(result.converged, grid, -options.range, result.cell);
+  result.converged_area = result.converged_count * result.cell * result.cell;
+  result.grid_area = static_cast<double>(points) * result.cell * result.cell;
+  return result;
+}
+
+CertifiedComparison CompareWithCertified(const BasinResult& basin, const SlicePredicate& inside) {
+  CertifiedComparison out;
+  const int grid = basin.options.grid;
+  out.inside.assign(basin.points(), 0);
+  for (int b = 0; b < grid; ++b) {
+    for (int a = 0; a < grid; ++a) {
+      const int index = basin.Index(a, b);
+      if (!inside(basin.axis[a], basin.axis[b])) continue;
+      out.inside[index] = 1;
+      ++out.inside_count;
+      if (!basin.converged[index]) out.certified_not_converged.push_back(index);
+    }
+  }
+  out.certified_area = out.inside_count * basin.cell * basin.cell;
+  out.ratio = basin.converged_area > 0.0 ? out.certified_area / basin.converged_area : 0.0;
+  out.region = CellUnionPolygons(out.inside, grid, -basin.options.range, basin.cell);
+  return out;
+}
+
+}  // namespace robocert::analysis

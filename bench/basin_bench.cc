@@ -1,0 +1,53 @@
+/// `robocert basin` on the Meza example (examples/meza-fuzzy-pid.yaml: cicese-2dof, the paper's
+/// fuzzy self-tuning PID sampled at 1 ms, saturation on) over ±180° on the (q̃1, q̃2) slice, with
+/// the basin's default horizon. Goal: a 101 × 101 grid in under 20 s on 2 cores.
+/// Counters: "per_trajectory" (wall seconds per simulated trajectory) and "converged" (fraction).
+///   build/bench/basin_bench --benchmark_filter=BM_MezaBasin/101
+
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "analysis/basin.h"
+#include "controllers/fuzzy_pid.h"
+#include "models/catalog.h"
+#include "tests/analysis/meza_gains.h"
+
+namespace {
+
+using namespace robocert;
+
+void BM_MezaBasin(benchmark::State& state) {
+  const auto robot = models::LoadRobot("cicese-2dof");
+  const controllers::FuzzyPid controller(testing::MezaFuzzyPid(), 2);
+  analysis::SimulatorOptions simulation;
+  simulation.control_period = 1e-3;
+  simulation.saturation = true;
+  analysis::BasinOptions options;
+  options.grid = static_cast<int>(state.range(0));
+  options.threads = static_cast<int>(state.range(1));
+  const Eigen::Vector2d q_d(std::numbers::pi / 4, std::numbers::pi / 2);
+  double converged = 0.0;
+  for (auto _ : state) {
+    const analysis::BasinResult basin =
+        analysis::ComputeBasin(robot, controller, q_d, simulation, options);
+    converged = static_cast<double>(basin.converged_count) / basin.points();
+    benchmark::DoNotOptimize(basin.converged.data());
+  }
+  const double trajectories = static_cast<double>(options.grid) * options.grid;
+  state.counters["per_trajectory"] = benchmark::Counter(
+      trajectories * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["converged"] = converged;
+}
+BENCHMARK(BM_MezaBasin)
+    ->Args({21, 2})
+    ->Args({101, 1})
+    ->Args({101, 2})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,245 @@
+/// `robocert basin CONFIG --slice I,J [--grid N] [--range-deg R] [--horizon S]
+/// [--tolerance-deg D] [--threads T] [--no-saturation] [--json]`: the empirical basin of attraction of a config's controller on the
+/// (q̃_I, q̃_J) slice around its first set-point (analysis/basin.h, docs/config.md "Basin").
+/// Exit 0 when the grid was simulated, 2 on bad input.
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/basin.h"
+#include "analysis/config.h"
+#include "cli/commands.h"
+#include "models/input_error.h"
+#include "models/version.h"
+
+namespace robocert::cli {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// "I,J" (1-based joint numbers) → 0-based joints; InputError naming --slice otherwise.
+std::pair<int, int> ParseSlice(const std::string& text, int n) {
+  const std::string expected =
+      "two different joint numbers I,J in 1.." + std::to_string(n) + " (the robot's joints)";
+  std::istringstream in(text);
+  int i = 0, j = 0;
+  char comma = 0;
+  if (!(in >> i >> comma >> j) || comma != ',' || !(in >> std::ws).eof()) {
+    throw InputError("--slice", "", expected, text);
+  }
+  if (i < 1 || i > n || j < 1 || j > n || i == j) throw InputError("--slice", "", expected, text);
+  return {i - 1, j - 1};
+}
+
+nlohmann::json Vertices(const Eigen::Matrix2Xd& v) {
+  nlohmann::json list = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < v.cols(); ++k) list.push_back({v(0, k), v(1, k)});
+  return list;
+}
+
+nlohmann::json RegionJson(const std::vector<analysis::RegionPolygon>& region) {
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const analysis::RegionPolygon& piece : region) {
+    nlohmann::json holes = nlohmann::json::array();
+    for (const Eigen::Matrix2Xd& hole : piece.holes) holes.push_back(Vertices(hole));
+    pieces.push_back({{"outer", Vertices(piece.outer)}, {"holes", holes}, {"area", piece.area}});
+  }
+  return pieces;
+}
+
+// One character per grid point ('#' converged, '.' not, 'x' simulation failed), rows from the
+// top (q̃_J largest), at most 61 columns: larger grids are sampled at every k-th point.
+void PrintMap(const analysis::BasinResult& basin, std::ostream& out) {
+  const int grid = basin.options.grid;
+  const int stride = (grid + 60) / 61;
+  for (int b = grid - 1; b >= 0; b -= stride) {
+    out << "  ";
+    for (int a = 0; a < grid; a += stride) {
+      const int index = basin.Index(a, b);
+      out << (basin.failed[index] ? 'x' : basin.converged[index] ? '#' : '.');
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace
+
+void AddBasinCommand(CLI::App& app, int* exit_code) {
+  struct Options {
+    std::string config;
+    std::string slice{"1,2"};
+    int grid{101};
+    double range_deg{180.0};
+    double horizon{analysis::BasinOptions{}.horizon};
+    double tolerance_deg{analysis::BasinOptions{}.position_tolerance * kDeg};
+    int threads{0};
+    bool no_saturation{false};
+    bool json{false};
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "basin", "Empirical basin of attraction on a slice (q~_I, q~_J) around the first set-point");
+  command->add_option("CONFIG", options->config, "config file (docs/config.md)")->required();
+  command->add_option("--slice", options->slice, "the two joints I,J of the slice (1-based)")
+      ->capture_default_str();
+  command->add_option("--grid", options->grid, "grid points per axis (>= 3)")
+      ->capture_default_str();
+  command->add_option("--range-deg", options->range_deg,
+                      "half-width R of the grid: q~ in [-R, R] degrees on both axes")
+      ->capture_default_str();
+  command->add_option("--horizon", options->horizon, "simulated time per trajectory [s]")
+      ->capture_default_str();
+  command->add_option("--tolerance-deg", options->tolerance_deg,
+                      "converged: max |q~| at the horizon within this many degrees")
+      ->capture_default_str();
+  command->add_option("--threads", options->threads, "worker threads (0: all cores)")
+      ->capture_default_str();
+  command->add_flag("--no-saturation", options->no_saturation,
+                    "simulate without actuator saturation (default: saturation on)");
+  command->add_flag("--json", options->json, "print the result as JSON (SI units)");
+  command->callback([options, exit_code] {
+    // Arguments first, so that bad ones are reported without loading anything heavy.
+    if (options->grid < 3 || options->grid > 2001) {
+      throw InputError("--grid", "", "an integer in 3..2001 (points per axis)",
+                       std::to_string(options->grid));
+    }
+    if (!(options->range_deg > 0.0) || !std::isfinite(options->range_deg)) {
+      std::ostringstream found;
+      found << options->range_deg;
+      throw InputError("--range-deg", "", "a finite angle > 0 degrees", found.str());
+    }
+    if (!(options->horizon > 0.0) || !std::isfinite(options->horizon)) {
+      std::ostringstream found;
+      found << options->horizon;
+      throw InputError("--horizon", "", "a finite time > 0 s", found.str());
+    }
+    if (!(options->tolerance_deg > 0.0) || !std::isfinite(options->tolerance_deg)) {
+      std::ostringstream found;
+      found << options->tolerance_deg;
+      throw InputError("--tolerance-deg", "", "a finite angle > 0 degrees", found.str());
+    }
+    if (options->threads < 0) {
+      throw InputError("--threads", "", "a number >= 0 (0: all cores)",
+                       std::to_string(options->threads));
+    }
+    const analysis::Config config = analysis::LoadConfig(options->config);
+    const auto [joint_i, joint_j] = ParseSlice(options->slice, config.robot.dof());
+    const auto controller = controllers::MakeController(config.controller, config.robot);
+    analysis::BasinOptions basin_options;
+    basin_options.joint_i = joint_i;
+    basin_options.joint_j = joint_j;
+    basin_options.grid = options->grid;
+    basin_options.range = options->range_deg / kDeg;
+    basin_options.horizon = options->horizon;
+    basin_options.position_tolerance = options->tolerance_deg / kDeg;
+    basin_options.threads = options->threads;
+    analysis::SimulatorOptions simulation = config.simulation;
+    simulation.saturation = !options->no_saturation;
+    const Eigen::VectorXd& q_d = config.task.setpoints.front();
+
+    const auto start = std::chrono::steady_clock::now();
+    const analysis::BasinResult basin =
+        analysis::ComputeBasin(config.robot, *controller, q_d, simulation, basin_options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    int failed = 0;
+    for (char f : basin.failed) failed += f;
+
+    if (options->json) {
+      nlohmann::json grid = nlohmann::json::array();
+      for (int b = 0; b < basin.options.grid; ++b) {
+        std::string row;
+        for (int a = 0; a < basin.options.grid; ++a) {
+          const int index = basin.Index(a, b);
+          row += basin.failed[index] ? 'x' : basin.converged[index] ? '#' : '.';
+        }
+        grid.push_back(row);
+      }
+      nlohmann::json final_error = nlohmann::json::array();
+      for (int b = 0; b < basin.options.grid; ++b) {
+        nlohmann::json row = nlohmann::json::array();
+        for (int a = 0; a < basin.options.grid; ++a) {
+          const double e = basin.final_error[basin.Index(a, b)];
+          row.push_back(std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr));
+        }
+        final_error.push_back(row);
+      }
+      nlohmann::json setpoint = nlohmann::json::array();
+      for (Eigen::Index k = 0; k < q_d.size(); ++k) setpoint.push_back(q_d[k]);
+      const nlohmann::json record = {
+          {"robocert_version", Version()},
+          {"git_commit", GitCommit()},
+          {"config", options->config},
+          {"robot", config.robot.name},
+          {"controller", controller->Name()},
+          {"units", "SI: rad, rad/s, s, rad²"},
+          {"setpoint", setpoint},
+          {"slice", {joint_i + 1, joint_j + 1}},
+          {"grid", basin.options.grid},
+          {"range", basin.options.range},
+          {"cell", basin.cell},
+          {"horizon", basin.options.horizon},
+          {"position_tolerance", basin.options.position_tolerance},
+          {"velocity_tolerance", basin.options.velocity_tolerance},
+          {"saturation", simulation.saturation},
+          {"integrator", analysis::ToString(simulation.integrator)},
+          {"control_period", simulation.control_period},
+          {"points", basin.points()},
+          {"converged_count", basin.converged_count},
+          {"failed_count", failed},
+          {"covers_grid", basin.CoversGrid()},
+          {"converged_area", basin.converged_area},
+          {"grid_area", basin.grid_area},
+          {"region", RegionJson(basin.region)},
+          {"map", grid},
+          {"map_legend", "rows from q~_J = -range up, characters from q~_I = -range right; "
+                         "# converged, . not converged, x simulation failed"},
+          {"final_error", final_error},
+          {"certified", nullptr},
+          {"wall_seconds", seconds},
+          {"seconds_per_trajectory", seconds / basin.points()}};
+      std::cout << record.dump(2) << "\n";
+    } else {
+      std::cout << std::setprecision(4);
+      std::cout << "robot " << config.robot.name << ", controller " << controller->Name()
+                << ", set-point (";
+      for (Eigen::Index k = 0; k < q_d.size(); ++k) std::cout << (k ? ", " : "") << q_d[k] * kDeg;
+      std::cout << ") deg\n";
+      std::cout << "slice q~" << joint_i + 1 << " x q~" << joint_j + 1 << " in [-"
+                << options->range_deg << ", " << options->range_deg << "] deg, "
+                << basin.options.grid << " x " << basin.options.grid << " grid (cell "
+                << basin.cell * kDeg << " deg), horizon " << basin.options.horizon
+                << " s, saturation " << (simulation.saturation ? "on" : "off") << ", "
+                << analysis::ToString(simulation.integrator) << ", control period "
+                << simulation.control_period << " s\n";
+      std::cout << "converged: |q~| <= " << basin.options.position_tolerance * kDeg
+                << " deg and |qd| <= " << basin.options.velocity_tolerance
+                << " rad/s at the horizon\n";
+      std::cout << "converged " << basin.converged_count << " of " << basin.points()
+                << " points (" << 100.0 * basin.converged_count / basin.points() << " %)"
+                << (failed ? ", " + std::to_string(failed) + " simulation(s) failed" : "")
+                << (basin.CoversGrid() ? ": the basin covers the whole grid" : "") << "\n";
+      std::cout << "converged area " << basin.converged_area << " rad^2 ("
+                << basin.converged_area * kDeg * kDeg << " deg^2) of " << basin.grid_area
+                << " rad^2; " << basin.region.size() << " piece(s)";
+      for (const analysis::RegionPolygon& piece : basin.region) {
+        std::cout << " [" << piece.outer.cols() << " vertices, " << piece.holes.size()
+                  << " hole(s)]";
+      }
+      std::cout << "\nmap (# converged, . not, x failed; q~" << joint_i + 1 << " to the right, q~"
+                << joint_j + 1 << " up):\n";
+      PrintMap(basin, std::cout);
+      std::cout << "time " << seconds << " s, " << 1e3 * seconds / basin.points()
+                << " ms per trajectory\n";
+    }
+    *exit_code = kOk;
+  });
+}
+
+}  // namespace robocert::cli
