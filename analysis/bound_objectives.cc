@@ -30,6 +30,7 @@ bool IsExactly(const IntervalJet<N>& x, double v) {
 
 #include "models/coriolis_impl.h"
 #include "models/gravity_impl.h"
+#include "models/local_frame_gravity_impl.h"
 
 namespace robocert::analysis {
 
@@ -131,7 +132,7 @@ class JetKernelN : public JetKernel {
 
   void GravityJacobian(const Box& box, MatrixX<Interval>* value,
                        std::vector<MatrixX<Interval>>* d) const override {
-    const MatrixX<IntervalJet<N>> G = models::GravityJacobian(robot_, Seeds(box));
+    const MatrixX<IntervalJet<N>> G = models::LocalFrameGravityJacobian(robot_, Seeds(box));
     value->resize(n_, n_);
     d->assign(n_, MatrixX<Interval>(n_, n_));
     for (int i = 0; i < n_; ++i) {
@@ -217,9 +218,9 @@ class GravityObjectives : public BoxObjectives {
     const Eigen::VectorXd c = BoxCentre(box);
     const VectorX<Interval> qb = BoxIntervals(box);
     const VectorX<Interval> d = Offsets(box, c);
-    const VectorX<Interval> gc = models::Gravity(robot_I_, Points(c));
-    const VectorX<Interval> gn = models::Gravity(robot_I_, qb);
-    const MatrixX<Interval> G = models::GravityJacobian(robot_I_, qb);
+    const VectorX<Interval> gc = models::LocalFrameGravity(robot_I_, Points(c));
+    const VectorX<Interval> gn = models::LocalFrameGravity(robot_I_, qb);
+    const MatrixX<Interval> G = models::LocalFrameGravityJacobian(robot_I_, qb);
     std::vector<Interval> df(n_);
     for (int i = 0; i < n_; ++i) {
       if (!active[i]) continue;
@@ -233,7 +234,7 @@ class GravityObjectives : public BoxObjectives {
   }
 
   void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const override {
-    const VectorX<Interval> g = models::Gravity(robot_I_, Points(q));
+    const VectorX<Interval> g = models::LocalFrameGravity(robot_I_, Points(q));
     out->resize(n_);
     for (int i = 0; i < n_; ++i) (*out)[i] = Mignitude(g[i]);
   }
@@ -262,7 +263,7 @@ class GravityJacobianObjectives : public BoxObjectives {
     MatrixX<Interval> natural;
     std::vector<MatrixX<Interval>> dG;
     kernel_->GravityJacobian(box, &natural, &dG);
-    const MatrixX<Interval> Gc = models::GravityJacobian(robot_I_, Points(c));
+    const MatrixX<Interval> Gc = models::LocalFrameGravityJacobian(robot_I_, Points(c));
     MatrixX<Interval> F(n_, n_);
     for (int i = 0; i < n_; ++i) {
       for (int j = 0; j < n_; ++j) {
@@ -293,7 +294,7 @@ class GravityJacobianObjectives : public BoxObjectives {
   }
 
   void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const override {
-    const MatrixX<Interval> G = SymmetricIntersection(models::GravityJacobian(robot_I_, Points(q)));
+    const MatrixX<Interval> G = SymmetricIntersection(models::LocalFrameGravityJacobian(robot_I_, Points(q)));
     out->resize(count());
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p)
       (*out)[p] = Mignitude(G(pairs_[p].first, pairs_[p].second));

@@ -15,16 +15,26 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Node {
   Box box;
-  std::vector<char> active;
-  std::vector<double> upper;
-  int split_joint{-1};
-  double priority{0.0};
+  std::vector<char> active;                ///< objectives this box still matters for
+  std::vector<double> upper;               ///< per objective: sound bound over the box
+  std::vector<Eigen::VectorXd> sensitivity;  ///< per objective: ≥ sup |∂f_k/∂q_j| over the box
+  int alive_objectives{0};
+  unsigned generation{0};  ///< incremented when the slot is reused: stale heap entries differ
 };
 
-struct ByPriority {
-  bool operator()(const Node& a, const Node& b) const { return a.priority < b.priority; }
+/// A heap entry: objective k's bound on a box, the box's slot and the slot's generation.
+struct Entry {
+  double upper{0.0};
+  int id{0};
+  unsigned generation{0};
+  bool operator<(const Entry& other) const { return upper < other.upper; }
 };
 
+/// Best-first search per objective, with shared box evaluations: every objective has its own
+/// heap of the boxes still open for it (ordered by its upper bound), and the objectives take
+/// turns (round robin) in choosing the next box to bisect, in the joint that matters most for
+/// them. A box split for one objective is split for all; its entries in the other heaps are
+/// dropped lazily. So every objective's gap closes at the same pace, whatever the others do.
 class Search {
  public:
   Search(const BoxObjectives& objectives, const Box& domain, const std::vector<bool>& periodic,
@@ -34,7 +44,8 @@ class Search {
         periodic_(periodic),
         options_(options),
         K_(objectives.count()),
-        n_(static_cast<int>(domain.lower.size())) {}
+        n_(static_cast<int>(domain.lower.size())),
+        heaps_(K_) {}
 
   BranchAndBoundResult Run(const std::vector<double>& initial_lower,
                            const std::vector<Eigen::VectorXd>& initial_witness) {
@@ -72,7 +83,8 @@ class Search {
     Consider(root, all, bounds, no_parent);
 
     auto last_report = start;
-    while (!heap_.empty()) {
+    int turn = 0;
+    while (true) {
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - start).count() > options_.time_limit) {
         result_.time_limit_hit = true;
@@ -80,23 +92,38 @@ class Search {
       }
       if (options_.progress &&
           std::chrono::duration<double>(now - last_report).count() > options_.progress_interval) {
-        options_.progress(static_cast<long>(heap_.size()), heap_.top().priority);
+        options_.progress(live_, WorstExcess());
         last_report = now;
       }
-      Node node = heap_.top();
-      heap_.pop();
-      Process(std::move(node));
+      // The next objective, in turn, that still has open boxes.
+      int k = -1;
+      for (int step = 0; step < K_; ++step) {
+        const int candidate = (turn + step) % K_;
+        if (Top(candidate) >= 0) {
+          k = candidate;
+          break;
+        }
+      }
+      if (k < 0) break;
+      turn = (k + 1) % K_;
+      const int id = Top(k);
+      heaps_[k].pop();
+      if (Settled(k, nodes_[id].upper[k])) {
+        // Best-first: every box still open for k is within the target too.
+        Retire(k);
+        continue;
+      }
+      Process(id, k);
     }
 
     result_.upper.assign(K_, -kInf);
-    result_.reached_gap.assign(K_, true);
     for (int k = 0; k < K_; ++k) result_.upper[k] = std::max(result_.lower[k], dropped_upper_[k]);
-    while (!heap_.empty()) {
-      const Node& node = heap_.top();
+    for (const Node& node : nodes_) {
+      if (node.alive_objectives == 0) continue;
       for (int k = 0; k < K_; ++k)
         if (node.active[k]) result_.upper[k] = std::max(result_.upper[k], node.upper[k]);
-      heap_.pop();
     }
+    result_.reached_gap.assign(K_, true);
     for (int k = 0; k < K_; ++k) result_.reached_gap[k] = Settled(k, result_.upper[k]);
     result_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -152,17 +179,62 @@ class Search {
     return (upper - result_.lower[k]) / scale;
   }
 
+  double WorstExcess() {
+    double worst = 0.0;
+    for (int k = 0; k < K_; ++k) {
+      const int id = Top(k);
+      if (id >= 0) worst = std::max(worst, Excess(k, nodes_[id].upper[k]));
+    }
+    return worst;
+  }
+
+  /// The open box with the largest bound for objective k (−1 if none), after dropping heap
+  /// entries of boxes already split or no longer open for k.
+  int Top(int k) {
+    auto& heap = heaps_[k];
+    while (!heap.empty()) {
+      const Entry& top = heap.top();
+      const Node& node = nodes_[top.id];
+      if (node.generation == top.generation && node.alive_objectives > 0 && node.active[k]) return top.id;
+      heap.pop();
+    }
+    return -1;
+  }
+
+  /// Objective k has met its target on every open box: record their bounds and close them for k.
+  void Retire(int k) {
+    for (int id = 0; id < static_cast<int>(nodes_.size()); ++id) {
+      Node& node = nodes_[id];
+      if (node.alive_objectives == 0 || !node.active[k]) continue;
+      dropped_upper_[k] = std::max(dropped_upper_[k], node.upper[k]);
+      Deactivate(id, k);
+    }
+    heaps_[k] = {};
+  }
+
+  void Deactivate(int id, int k) {
+    Node& node = nodes_[id];
+    node.active[k] = 0;
+    if (--node.alive_objectives == 0) Free(id);
+  }
+
+  void Free(int id) {
+    Node& node = nodes_[id];
+    node.alive_objectives = 0;
+    --live_;
+    free_.push_back(id);
+  }
+
   /// Applies the settle and monotonicity rules to a freshly evaluated box and queues what is left.
   void Consider(const Box& box, std::vector<char> active, const std::vector<ObjectiveBound>& bounds,
                 const std::vector<double>& parent_upper) {
-    Node node;
-    node.upper.assign(K_, -kInf);
+    std::vector<double> upper(K_, -kInf);
     // Objectives monotone towards a face on the domain's boundary: face (joint, side) → objectives.
     std::vector<std::vector<int>> faces(2 * n_);
     for (int k = 0; k < K_; ++k) {
       if (!active[k]) continue;
       const double ub = std::min(bounds[k].upper, parent_upper[k]);
-      node.upper[k] = ub;
+      upper[k] = ub;
       if (Settled(k, ub)) {
         dropped_upper_[k] = std::max(dropped_upper_[k], ub);
         active[k] = 0;
@@ -192,33 +264,40 @@ class Search {
       for (int k : faces[f]) face_active[k] = 1;
       std::vector<ObjectiveBound> face_bounds;
       Evaluate(face, face_active, &face_bounds);
-      Consider(face, face_active, face_bounds, node.upper);
+      Consider(face, face_active, face_bounds, upper);
     }
-    bool any = false;
-    for (int k = 0; k < K_; ++k) any = any || active[k];
-    if (!any) return;
+    int count = 0;
+    for (int k = 0; k < K_; ++k) count += active[k] ? 1 : 0;
+    if (count == 0) return;
+    int id;
+    if (!free_.empty()) {
+      id = free_.back();
+      free_.pop_back();
+    } else {
+      id = static_cast<int>(nodes_.size());
+      nodes_.emplace_back();
+    }
+    Node& node = nodes_[id];
+    ++node.generation;
     node.box = box;
     node.active = std::move(active);
-    node.split_joint = ChooseSplit(node, bounds);
-    node.priority = -kInf;
+    node.upper = std::move(upper);
+    node.sensitivity.resize(K_);
     for (int k = 0; k < K_; ++k)
-      if (node.active[k]) node.priority = std::max(node.priority, Excess(k, node.upper[k]));
-    heap_.push(std::move(node));
+      if (node.active[k]) node.sensitivity[k] = bounds[k].sensitivity;
+    node.alive_objectives = count;
+    ++live_;
+    for (int k = 0; k < K_; ++k)
+      if (node.active[k]) heaps_[k].push({node.upper[k], id, node.generation});
   }
 
   bool Splittable(const Box& box, int j) const {
     return !result_.collapsed[j] && box.upper[j] - box.lower[j] > options_.min_width;
   }
 
-  int ChooseSplit(const Node& node, const std::vector<ObjectiveBound>& bounds) const {
-    int worst = -1;
-    double worst_excess = -kInf;
-    for (int k = 0; k < K_; ++k) {
-      if (node.active[k] && Excess(k, node.upper[k]) > worst_excess) {
-        worst = k;
-        worst_excess = Excess(k, node.upper[k]);
-      }
-    }
+  /// The joint with the largest sensitivity × width for objective k; then for all its active
+  /// objectives together; then the widest splittable side; −1 if none.
+  int ChooseSplit(const Node& node, int k) const {
     auto best_by = [&](auto score) {
       int best = -1;
       double best_score = 0.0;
@@ -233,36 +312,44 @@ class Search {
       return best;
     };
     auto width = [&](int j) { return node.box.upper[j] - node.box.lower[j]; };
-    int j = best_by([&](int jj) { return bounds[worst].sensitivity[jj] * width(jj); });
+    auto sensitivity = [&](int kk, int j) {
+      return node.sensitivity[kk].size() == n_ ? node.sensitivity[kk][j] : 0.0;
+    };
+    int j = best_by([&](int jj) { return sensitivity(k, jj) * width(jj); });
     if (j >= 0) return j;
     j = best_by([&](int jj) {
       double s = 0.0;
-      for (int k = 0; k < K_; ++k)
-        if (node.active[k]) s += bounds[k].sensitivity[jj] * width(jj);
+      for (int kk = 0; kk < K_; ++kk)
+        if (node.active[kk]) s += sensitivity(kk, jj) * width(jj);
       return s;
     });
     if (j >= 0) return j;
     return best_by(width);
   }
 
-  void Process(Node node) {
-    for (int k = 0; k < K_; ++k) {
-      if (node.active[k] && Settled(k, node.upper[k])) {
-        dropped_upper_[k] = std::max(dropped_upper_[k], node.upper[k]);
-        node.active[k] = 0;
+  /// Bisects box `id` for objective k (or closes it when it cannot be refined).
+  void Process(int id, int k) {
+    Node node = nodes_[id];  // a copy: Consider below may grow nodes_
+    Free(id);
+    for (int kk = 0; kk < K_; ++kk) {
+      if (node.active[kk] && Settled(kk, node.upper[kk])) {
+        dropped_upper_[kk] = std::max(dropped_upper_[kk], node.upper[kk]);
+        node.active[kk] = 0;
       }
     }
     bool any = false;
-    for (int k = 0; k < K_; ++k) any = any || node.active[k];
+    for (int kk = 0; kk < K_; ++kk) any = any || node.active[kk];
     if (!any) return;
-    const int j = node.split_joint;
+    int split_for = k;
+    for (int kk = 0; !node.active[split_for] && kk < K_; ++kk) split_for = kk;
+    const int j = ChooseSplit(node, split_for);
     const double lo = j >= 0 ? node.box.lower[j] : 0.0;
     const double hi = j >= 0 ? node.box.upper[j] : 0.0;
     const double mid = lo + 0.5 * (hi - lo);
     if (j < 0 || !(lo < mid && mid < hi)) {
       // Cannot be refined further: its bounds stand as they are.
-      for (int k = 0; k < K_; ++k)
-        if (node.active[k]) dropped_upper_[k] = std::max(dropped_upper_[k], node.upper[k]);
+      for (int kk = 0; kk < K_; ++kk)
+        if (node.active[kk]) dropped_upper_[kk] = std::max(dropped_upper_[kk], node.upper[kk]);
       return;
     }
     for (int side = 0; side < 2; ++side) {
@@ -287,7 +374,10 @@ class Search {
   BranchAndBoundResult result_;
   std::vector<double> dropped_upper_;
   std::vector<double> attained_;
-  std::priority_queue<Node, std::vector<Node>, ByPriority> heap_;
+  std::vector<Node> nodes_;  ///< pool; alive_objectives == 0 marks a free slot
+  std::vector<int> free_;
+  long live_{0};
+  std::vector<std::priority_queue<Entry>> heaps_;  ///< per objective: its open boxes, best first
 };
 
 }  // namespace

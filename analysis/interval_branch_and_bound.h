@@ -70,10 +70,11 @@ struct BranchAndBoundResult {
 /// never holds the maximum, whichever side it touches). `initial_lower`/`initial_witness` are
 /// attained values known beforehand (e.g. from Ipopt) and prune from the start.
 ///
-/// Method: best-first on the largest relative excess of a box's bound over the best attained
-/// value; a box is dropped for an objective once its bound is within the gap target of the best
-/// attained value; it is bisected in the joint with the largest sensitivity × width for its
-/// worst objective; where an objective is monotone in q_j the box is dropped for it (the
+/// Method: best-first per objective with shared box evaluations: each objective keeps a heap of
+/// the boxes open for it, and the objectives take turns (round robin) choosing the next box,
+/// which is bisected in the joint with the largest sensitivity × width for that objective, so
+/// every objective's gap closes even under a time limit; a box is dropped for an objective once
+/// its bound is within the gap target of the best attained value; where an objective is monotone in q_j the box is dropped for it (the
 /// maximum lies in a neighbour) or, on the domain's boundary, reduced to the face. Joints whose
 /// derivative enclosure over the whole domain is exactly 0 for every objective are fixed.
 /// @pre called inside an UpwardRounding scope.

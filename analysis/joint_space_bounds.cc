@@ -24,6 +24,8 @@ namespace {
 
 constexpr int kMaxJoints = 8;
 constexpr int kMaxCornerJoints = 7;  // 2⁷ = 128 corners at most
+/// Share of a family's budget for the search seeded by screened points alone (phase 1).
+constexpr double kScreenedShare = 0.25;
 
 std::string Number(double x) {
   std::ostringstream out;
@@ -45,6 +47,8 @@ struct Family {
   std::vector<Eigen::VectorXd> initial_witness;
   std::vector<Eigen::VectorXd> ipopt_points;  ///< every Ipopt result (q then v)
   double ipopt_seconds{0.0};
+  double search_seconds{0.0};  ///< both phases
+  bool always_ipopt{false};    ///< the search does not produce this family's attained side
   BranchAndBoundResult result;
 };
 
@@ -78,9 +82,10 @@ std::vector<Eigen::VectorXd> Candidates(const Box& box, int count) {
 }
 
 /// Runs Ipopt for every program of the family from the best screened candidates.
+/// With solve false, only the best screened candidate of each program is kept (no local solve).
 void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptions& options,
               const std::vector<Eigen::VectorXd>& candidates, ExtremumSolver& solver,
-              Family* family) {
+              bool solve, Family* family) {
   const auto start = std::chrono::steady_clock::now();
   const int n = robot.dof();
   family->status.assign(family->programs.size(), "");
@@ -113,6 +118,10 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
       if (programs.size() > 1 && !ranked.empty() && best_screened > 0.0 &&
           -ranked[0].first < 0.5 * best_screened)
         continue;
+      if (!solve) {
+        if (!ranked.empty()) family->ipopt_points.push_back(candidates[ranked[0].second]);
+        continue;
+      }
       std::vector<Eigen::VectorXd> starts;
       for (int s = 0; s < options.starts && s < static_cast<int>(ranked.size()); ++s)
         starts.push_back(candidates[ranked[s].second].head(m));
@@ -126,10 +135,12 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
         family->ipopt_points.push_back(point);
       }
     }
-    family->status[k] = "Ipopt: " + std::to_string(succeeded) + "/" + std::to_string(runs) +
-                        " runs succeeded" + failures;
+    family->status[k] = solve ? "Ipopt: " + std::to_string(succeeded) + "/" + std::to_string(runs) +
+                                    " runs succeeded" + failures
+                              : "settled from screened points and box centres; Ipopt not needed";
   }
-  family->ipopt_seconds = Seconds(start);
+  family->ipopt_seconds += Seconds(start);
+
 }
 
 /// Sound attained values at every Ipopt point seed the search. @pre inside UpwardRounding.
@@ -167,14 +178,16 @@ Enclosure FromSearch(const Family& family, int k, const std::string& method, boo
   e.gap = RelativeGap(e.lower, e.upper);
   e.reached_gap = r.reached_gap[k];
   e.boxes = r.boxes;
-  e.seconds = family.ipopt_seconds + r.seconds;
+  e.seconds = family.ipopt_seconds + family.search_seconds;
   return e;
 }
 
 std::string Starts(const BoundsOptions& options, bool signs) {
-  return "ipopt multistart (" + std::to_string(options.starts) + " starts" +
-         (signs ? " per sign" : "") + " from " + std::to_string(options.screening_points) +
-         " screened Halton points and the box corners, exact Jet gradients)";
+  return "attained side: interval values at the best of " + std::to_string(options.screening_points) +
+         " screened Halton points and the box corners and at the search's box centres, then, for a "
+         "search that did not settle within " + std::to_string(static_cast<int>(100 * kScreenedShare)) +
+         " % of its budget, ipopt multistart (" + std::to_string(options.starts) + " starts" +
+         (signs ? " per sign" : "") + ", exact Jet gradients; status says whether it ran)";
 }
 
 std::string Collapsed(const BranchAndBoundResult& r) {
@@ -280,13 +293,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   families[3].name = "coriolis";
   families[3].objectives = MakeCoriolisObjectives(robot);
   families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
-
-  // The attained side: Ipopt, in round-to-nearest.
-  {
-    ExtremumSolver solver;
-    const std::vector<Eigen::VectorXd> candidates = Candidates(user_box, options.screening_points);
-    for (Family& family : families) RunIpopt(robot, user_box, options, candidates, solver, &family);
-  }
+  families[3].always_ipopt = true;  // the search bounds φ ≥ k_c; k_c's attained side is Ipopt's
 
   // The sound side. Unlimited revolute joints spanning a whole period are searched over
   // [lo, lo + 2π] rounded up, so the domain covers the circle and periodicity applies.
@@ -301,7 +308,9 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
       }
     }
   }
-  std::mutex progress_mutex;
+  const std::vector<Eigen::VectorXd> candidates = Candidates(user_box, options.screening_points);
+  std::mutex progress_mutex, ipopt_mutex;
+  ExtremumSolver solver;  // not thread-safe: used under ipopt_mutex
   double coriolis_lower = 0.0;
   Eigen::VectorXd coriolis_witness;
   auto search = [&](Family& family, double budget) {
@@ -318,16 +327,40 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     }
     family.result = MaximizeOverBox(*family.objectives, domain, periodic, family.initial_lower,
                                     family.initial_witness, bb);
+    family.search_seconds += family.result.seconds;
+  };
+  // Phase 1: the search seeded by the best screened points, with a share of the budget; its
+  // box centres improve the attained side as it goes. Phase 2, only for a family that did not
+  // settle: Ipopt from the screened starts and phase 1's witnesses, then the search again.
+  auto run = [&](Family& family, double budget) {
+    const auto begin = std::chrono::steady_clock::now();
+    RunIpopt(robot, user_box, options, candidates, solver, false, &family);
+    search(family, kScreenedShare * budget);
+    if (!family.result.time_limit_hit && !family.always_ipopt) return;
+    std::vector<Eigen::VectorXd> witnesses;
+    for (const Eigen::VectorXd& w : family.result.witness) {
+      if (w.size() != n) continue;
+      Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
+      point.head(n) = w;
+      witnesses.push_back(point);
+    }
+    family.ipopt_points.clear();
+    {
+      std::lock_guard<std::mutex> lock(ipopt_mutex);
+      RunIpopt(robot, user_box, options, candidates, solver, true, &family);
+    }
+    family.ipopt_points.insert(family.ipopt_points.end(), witnesses.begin(), witnesses.end());
+    search(family, std::max(budget - Seconds(begin), 0.0));
   };
   const auto searches = std::chrono::steady_clock::now();
   if (options.threads > 1) {
     std::vector<std::thread> threads;
-    for (Family& family : families) threads.emplace_back([&, f = &family] { search(*f, options.time_limit); });
+    for (Family& family : families) threads.emplace_back([&, f = &family] { run(*f, options.time_limit); });
     for (std::thread& t : threads) t.join();
   } else {
     for (size_t f = 0; f < families.size(); ++f) {
       const double left = std::max(options.time_limit - Seconds(searches), 0.0);
-      search(families[f], left / static_cast<double>(families.size() - f));
+      run(families[f], left / static_cast<double>(families.size() - f));
     }
   }
   {
@@ -398,7 +431,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   kc.gap = RelativeGap(kc.lower, kc.upper);
   kc.reached_gap = c.result.reached_gap[0];
   kc.boxes = c.result.boxes;
-  kc.seconds = c.ipopt_seconds + c.result.seconds;
+  kc.seconds = c.ipopt_seconds + c.search_seconds;
 
   for (const Family& family : families) out.time_limit_hit = out.time_limit_hit || family.result.time_limit_hit;
   out.seconds = Seconds(start);

@@ -222,15 +222,19 @@ void ExpectSoundAndAttained(const RobotModel<double>& robot, const BoundsOptions
   const Sampled s = Sample(robot, box, count);
   const int n = robot.dof();
   const double tol = 1e-9;
+  // The sample is evaluated in double about the base origin, so an entry that is exactly zero
+  // (e.g. g_1 and ∂g/∂q_1 of an arm whose first axis is vertical) comes out as ~1e-15 while the
+  // local-frame interval evaluation proves 0: allow that much round-off in the sample, no more.
+  const double roundoff = 1e-12;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       SCOPED_TRACE("entry " + std::to_string(i) + "," + std::to_string(j));
-      EXPECT_LE(s.gravity_jacobian_abs(i, j), b.gravity_jacobian_abs_max[i][j].upper);
+      EXPECT_LE(s.gravity_jacobian_abs(i, j), b.gravity_jacobian_abs_max[i][j].upper + roundoff);
       EXPECT_GE(b.gravity_jacobian_abs_max[i][j].lower, s.gravity_jacobian_abs(i, j) - tol);
       EXPECT_LE(s.inertia_abs(i, j), b.inertia_abs_max[i][j].upper);
       EXPECT_GE(b.inertia_abs_max[i][j].lower, s.inertia_abs(i, j) - tol);
     }
-    EXPECT_LE(s.gravity_abs[i], b.gravity_abs_max[i].upper);
+    EXPECT_LE(s.gravity_abs[i], b.gravity_abs_max[i].upper + roundoff);
     EXPECT_GE(b.gravity_abs_max[i].lower, s.gravity_abs[i] - tol);
   }
   EXPECT_GE(s.eigen_min, b.inertia_eigen_min.lower);

@@ -1,0 +1,13 @@
+#include "models/local_frame_gravity_impl.h"
+
+#include "models/instantiate.h"
+
+namespace robocert::models {
+
+#define ROBOCERT_INSTANTIATE(T)                                                  \
+  template VectorX<T> LocalFrameGravity(const RobotModel<T>&, const VectorX<T>&); \
+  template MatrixX<T> LocalFrameGravityJacobian(const RobotModel<T>&, const VectorX<T>&);
+ROBOCERT_FOR_EACH_SCALAR(ROBOCERT_INSTANTIATE)
+#undef ROBOCERT_INSTANTIATE
+
+}  // namespace robocert::models
