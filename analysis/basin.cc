@@ -82,6 +82,8 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
   result.final_error.assign(points, inf);
   result.final_velocity.assign(points, inf);
 
+  SimulatorOptions end_state_only = simulation;  // the trace is not needed, its end is
+  end_state_only.trace_stride = std::numeric_limits<int>::max();
   const auto simulate_point = [&](int index) {
     const int a = index % grid, b = index / grid;
     Eigen::VectorXd q0 = q_d;
@@ -89,7 +91,7 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
     q0[options.joint_j] -= result.axis[b];
     const Task task = SetpointTask(q_d, options.horizon, q0);
     try {
-      const SimulationTrace trace = Simulate(robot, controller, task, simulation);
+      const SimulationTrace trace = Simulate(robot, controller, task, end_state_only);
       const int last = trace.samples() - 1;
       const double e = (q_d - trace.q.col(last)).cwiseAbs().maxCoeff();
       const double v = trace.qd.col(last).cwiseAbs().maxCoeff();

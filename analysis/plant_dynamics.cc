@@ -124,9 +124,12 @@ void PlantDynamicsN<N>::Kinematics(const double* q) {
     const Eigen::Vector3d c = p + Times(R, d.com);
     b.h = d.mass * c;
     // I = R Ī Rᵀ + m(|c|² 1 − c cᵀ), the six entries only.
-    const Eigen::Matrix3d A =
-        d.diagonal_inertia ? Eigen::Matrix3d(R * d.inertia.diagonal().asDiagonal())
-                           : Times(R, d.inertia);
+    Eigen::Matrix3d A;
+    if (d.diagonal_inertia) {
+      for (int k = 0; k < 3; ++k) A.col(k) = d.inertia(k, k) * R.col(k);
+    } else {
+      A = Times(R, d.inertia);
+    }
     const auto entry = [&](int r, int s2) {
       return A(r, 0) * R(s2, 0) + A(r, 1) * R(s2, 1) + A(r, 2) * R(s2, 2);
     };

@@ -143,7 +143,10 @@ SimulationTrace SimulateSampled(Loop& loop) {
   const Task& task = loop.task();
   const double T = options.control_period;
   const int K = Periods(task.duration, T);
-  SimulationTrace trace = loop.Allocate(K + 1);
+  const int stride = std::max(1, std::min(options.trace_stride, K));
+  // Samples k = 0, stride, 2·stride, ... and K.
+  SimulationTrace trace = loop.Allocate((K + stride - 1) / stride + 1);
+  int recorded = 0;
 
   State x{}, dxdt{};
   if constexpr (N == Eigen::Dynamic) {
@@ -182,7 +185,7 @@ SimulationTrace SimulateSampled(Loop& loop) {
     input.q_d = task.DesiredAt(t_k);
     input.z = z;
     loop.Control();
-    loop.Record(trace, k, x.data());
+    if (k % stride == 0 || k == K) loop.Record(trace, recorded++, x.data());
     if (k == K) break;
     if (z.size() > 0) z += T * loop.controller().StateDerivative(input);
 
@@ -356,6 +359,9 @@ std::string Validate(const SimulatorOptions& options, int n) {
   if (std::string m = analysis::Validate(options.velocity, "simulation.velocity_estimator");
       !m.empty()) {
     return m;
+  }
+  if (options.trace_stride < 1) {
+    return Field("trace_stride", options.trace_stride, "must be >= 1 (1: every period)");
   }
   if (options.encoder_counts < 0) {
     return Field("encoder_counts", static_cast<double>(options.encoder_counts),

@@ -36,6 +36,9 @@ struct SimulatorOptions {
   /// controller's states are advanced by forward Euler, z_{k+1} = z_k + T ż_k.
   double control_period{0.0};
   double output_period{1e-3};  ///< trace spacing in continuous time [s] (sampled: T)
+  /// Sampled mode: record every k-th period only (always t = 0 and the last sample), for callers
+  /// that need the end state, not the trace (the basin). 1: every period. Continuous: ignored.
+  int trace_stride{1};
   bool saturation{true};       ///< clip τ to ± the robot's effort limits
   VelocityEstimatorOptions velocity;
   long encoder_counts{0};  ///< counts per revolution of revolute joints; 0: exact positions

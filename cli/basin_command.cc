@@ -1,5 +1,5 @@
 /// `robocert basin CONFIG --slice I,J [--grid N] [--range-deg R] [--horizon S]
-/// [--tolerance-deg D] [--threads T] [--no-saturation] [--json]`: the empirical basin of attraction of a config's controller on the
+/// [--tolerance-deg D] [--threads T] [--integrator dopri5|rk4] [--no-saturation] [--json]`: the empirical basin of attraction of a config's controller on the
 /// (q̃_I, q̃_J) slice around its first set-point (analysis/basin.h, docs/config.md "Basin").
 /// Exit 0 when the grid was simulated, 2 on bad input.
 
@@ -79,6 +79,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     double horizon{analysis::BasinOptions{}.horizon};
     double tolerance_deg{analysis::BasinOptions{}.position_tolerance * kDeg};
     int threads{0};
+    std::string integrator;
     bool no_saturation{false};
     bool json{false};
   };
@@ -100,6 +101,10 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--threads", options->threads, "worker threads (0: all cores)")
       ->capture_default_str();
+  command->add_option("--integrator", options->integrator,
+                      "override the config's integrator: dopri5, or rk4 with one step per "
+                      "control period")
+      ->check(CLI::IsMember({"dopri5", "rk4"}));
   command->add_flag("--no-saturation", options->no_saturation,
                     "simulate without actuator saturation (default: saturation on)");
   command->add_flag("--json", options->json, "print the result as JSON (SI units)");
@@ -141,6 +146,11 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     basin_options.threads = options->threads;
     analysis::SimulatorOptions simulation = config.simulation;
     simulation.saturation = !options->no_saturation;
+    if (options->integrator == "dopri5") simulation.integrator = analysis::Integrator::kDopri5;
+    if (options->integrator == "rk4") {
+      simulation.integrator = analysis::Integrator::kRk4;
+      if (simulation.control_period > 0.0) simulation.rk4_step = simulation.control_period;
+    }
     const Eigen::VectorXd& q_d = config.task.setpoints.front();
 
     const auto start = std::chrono::steady_clock::now();

@@ -274,6 +274,29 @@ TEST(Simulator, Rk4AndDopri5Agree) {
   EXPECT_LT((ta.q - tb.q).cwiseAbs().maxCoeff(), 1e-8);
 }
 
+// trace_stride keeps every k-th sample and the last one, bit for bit.
+TEST(Simulator, TraceStrideKeepsEveryKthSampleAndTheLast) {
+  const auto robot = testing::CiceseArm();
+  const controllers::FuzzyPid fuzzy(testing::MezaFuzzyPid(), 2);
+  const Task task = SetpointTask(kSetpoint, 0.1, Eigen::Vector2d::Zero());  // 100 periods
+  SimulatorOptions full;
+  full.control_period = 1e-3;
+  SimulatorOptions sparse = full;
+  sparse.trace_stride = 7;
+  const SimulationTrace a = Simulate(robot, fuzzy, task, full);
+  const SimulationTrace b = Simulate(robot, fuzzy, task, sparse);
+  ASSERT_EQ(a.samples(), 101);
+  ASSERT_EQ(b.samples(), 16);  // k = 0, 7, ..., 98 and 100
+  for (int j = 0; j + 1 < b.samples(); ++j) {
+    EXPECT_EQ(b.t[j], a.t[7 * j]);
+    EXPECT_EQ(b.q.col(j), a.q.col(7 * j));
+  }
+  EXPECT_EQ(b.q.col(15), a.q.col(100));
+  EXPECT_EQ(b.tau.col(15), a.tau.col(100));
+  sparse.trace_stride = 0;
+  EXPECT_THAT(Validate(sparse, 2), ::testing::HasSubstr("simulation.trace_stride"));
+}
+
 TEST(Simulator, SaturationClipsToTheEffortLimits) {
   const auto robot = testing::CiceseArm();
   const PdGravity pd({Eigen::Vector2d(3000, 300), Eigen::Vector2d(100, 10)}, robot, 2);
