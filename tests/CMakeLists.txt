@@ -14,7 +14,9 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE
     ROBOCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ROBOCERT_CLI="$<TARGET_FILE:robocert>")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The bounds cache of every test lives in the build tree, never in the user's home.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
 endforeach()
 
 # Extra per-test needs (the KDL oracle, CLI checks) live next to the tests that need them.
