@@ -22,6 +22,9 @@ if(ROBOCERT_SANITIZE)
   # in models/scalars.h run too.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -UNDEBUG)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen turns its "glibc malloc is already aligned" shortcut off under ASan; Debian's KDL was
+  # built with it on, and Eigen objects cross between the two, so keep it on everywhere.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

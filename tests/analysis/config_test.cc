@@ -1,5 +1,7 @@
 #include "analysis/config.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -115,7 +117,10 @@ TEST(Config, BadConfigsThrowInputErrorNamingTheKey) {
 // The CLI's exit code and stderr for a config text.
 std::pair<int, std::string> RunCli(const std::string& text, const std::string& extra = "") {
   const std::string dir = ::testing::TempDir();
-  const std::string config = dir + "/robocert_cli_config.yaml", err = dir + "/robocert_cli.err";
+  // Per-process names: CTest runs the tests of this file in parallel processes.
+  const std::string id = std::to_string(::getpid());
+  const std::string config = dir + "/robocert_cli_config_" + id + ".yaml",
+                    err = dir + "/robocert_cli_" + id + ".err";
   std::ofstream(config) << text;
   const std::string command = std::string(ROBOCERT_CLI) + " simulate " + config + " " + extra +
                               " > /dev/null 2> " + err;
