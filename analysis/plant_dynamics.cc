@@ -40,17 +40,34 @@ inline void Add(Symmetric& a, const Symmetric& b) {
   a.yz += b.yz;
 }
 
+// The in-plane rotation by (c, s) = (cos θ, sin θ) and the turn by 90° about u: u × v.
+inline Eigen::Vector2d Rotate(double c, double s, const Eigen::Vector2d& v) {
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+}
+inline Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v[1], v[0]}; }
+// (a × b) · u for in-plane a and b.
+inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+
+// Tolerance of the planarity test: rotations and axes read from URDF rpy carry rounding noise.
+constexpr double kPlanarTolerance = 1e-12;
+
 }  // namespace
 
 template <int N>
 PlantDynamicsN<N>::PlantDynamicsN(const models::RobotModel<double>& robot,
-                                  double coulomb_velocity_scale)
+                                  double coulomb_velocity_scale, bool allow_planar)
     : robot_(robot), coulomb_velocity_scale_(coulomb_velocity_scale), n_(robot.dof()) {
   if constexpr (N == Eigen::Dynamic) {
     joints_.resize(n_);
     bodies_.resize(n_);
+    planar_joints_.resize(n_);
+    planar_bodies_.resize(n_);
     factored_q_.resize(n_);
     L_.resize(n_, n_);
+    D_.resize(n_);
+    inverse_D_.resize(n_);
     rhs_.resize(n_);
   } else if (n_ != N) {
     throw std::invalid_argument("plant: a " + std::to_string(N) + "-joint plant for " +
@@ -82,6 +99,39 @@ PlantDynamicsN<N>::PlantDynamicsN(const models::RobotModel<double>& robot,
     d.viscous = joint.viscous_friction;
     d.coulomb = joint.coulomb_friction;
   }
+  planar_ = allow_planar && DetectPlanar();
+}
+
+template <int N>
+bool PlantDynamicsN<N>::DetectPlanar() {
+  if (n_ == 0) return false;
+  const Eigen::Vector3d u = robot_.joints[0].axis.normalized();
+  for (const models::Joint<double>& joint : robot_.joints) {
+    if (joint.type != models::JointType::kRevolute) return false;
+    if ((joint.R_PJ * u - u).norm() > kPlanarTolerance) return false;
+    if ((joint.axis - u).norm() > kPlanarTolerance && (joint.axis + u).norm() > kPlanarTolerance) {
+      return false;
+    }
+  }
+  // e1 ⟂ u from the coordinate axis least aligned with u; e2 = u × e1, so e1 × e2 = u.
+  Eigen::Index k = 0;
+  u.cwiseAbs().minCoeff(&k);
+  const Eigen::Vector3d e1 = (Eigen::Vector3d::Unit(k) - u[k] * u).normalized();
+  const Eigen::Vector3d e2 = u.cross(e1);
+  const auto plane = [&](const Eigen::Vector3d& v) { return Eigen::Vector2d(e1.dot(v), e2.dot(v)); };
+  planar_gravity_ = plane(robot_.gravity);
+  for (int i = 0; i < n_; ++i) {
+    const models::Joint<double>& joint = robot_.joints[i];
+    PlanarJoint& d = planar_joints_[i];
+    d.sign = joint.axis.dot(u) > 0.0 ? 1.0 : -1.0;
+    d.rotated = !joint.R_PJ.isIdentity(0.0);
+    d.cos_phi = e1.dot(joint.R_PJ * e1);
+    d.sin_phi = e2.dot(joint.R_PJ * e1);
+    d.p_PJ = plane(joint.p_PJ);
+    d.com = plane(robot_.links[i].com);
+    d.inertia = u.dot(robot_.links[i].inertia * u);
+  }
+  return true;
 }
 
 template <int N>
@@ -144,9 +194,81 @@ void PlantDynamicsN<N>::Kinematics(const double* q) {
   }
 }
 
+// The planar chain: link orientations are turns by θ_i about u, kept as (cos θ_i, sin θ_i).
+template <int N>
+void PlantDynamicsN<N>::PlanarKinematics(const double* q) {
+  const int n = size();
+  double c_WP = 1.0, s_WP = 0.0;
+  Eigen::Vector2d p_WP = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const PlanarJoint& d = planar_joints_[i];
+    PlanarBody& b = planar_bodies_[i];
+    const Eigen::Vector2d o = p_WP + Rotate(c_WP, s_WP, d.p_PJ);  // the joint axis
+    double c = c_WP, s = s_WP;
+    if (d.rotated) {
+      c = c_WP * d.cos_phi - s_WP * d.sin_phi;
+      s = s_WP * d.cos_phi + c_WP * d.sin_phi;
+    }
+    const double cq = std::cos(q[i]), sq = d.sign * std::sin(q[i]);
+    c_WP = c * cq - s * sq;
+    s_WP = s * cq + c * sq;
+    p_WP = o;
+    b.Sv = -d.sign * Perp(o);  // o × (sign u)
+    const Eigen::Vector2d com = o + Rotate(c_WP, s_WP, d.com);
+    const double m = joints_[i].mass;
+    b.h = m * com;
+    b.K = d.inertia + m * com.squaredNorm();
+  }
+}
+
+// Bias() restricted to the plane: the angular velocities and moments are along u, so the
+// angular acceleration stays zero (ω ∥ ω_J) and only the moment about u and the in-plane force
+// reach a joint (S = (±u, in-plane)).
+template <int N>
+void PlantDynamicsN<N>::PlanarBias(const double* qd, const double* tau, double* qdd) {
+  const int n = size();
+  double w = 0.0;
+  Eigen::Vector2d vv = Eigen::Vector2d::Zero(), av = -planar_gravity_;
+  for (int i = 0; i < n; ++i) {
+    PlanarBody& b = planar_bodies_[i];
+    const double m = joints_[i].mass;
+    const double jw = planar_joints_[i].sign * qd[i];
+    const Eigen::Vector2d jv = b.Sv * qd[i];
+    w += jw;
+    vv += jv;
+    av += w * Perp(jv) - jw * Perp(vv);           // v ×m vJ
+    const Eigen::Vector2d Iv_f = m * vv + w * Perp(b.h);  // m v − h × ω
+    b.fn = Cross(b.h, av) + Cross(vv, Iv_f);
+    b.ff = m * av + w * Perp(Iv_f);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    PlanarBody& b = planar_bodies_[i];
+    if (i + 1 < n) {
+      b.fn += planar_bodies_[i + 1].fn;
+      b.ff += planar_bodies_[i + 1].ff;
+    }
+    qdd[i] = tau[i] - (planar_joints_[i].sign * b.fn + b.Sv.dot(b.ff)) - Friction(i, qd[i]);
+  }
+}
+
 template <int N>
 void PlantDynamicsN<N>::Composites() {
   const int n = size();
+  if (planar_) {
+    for (int i = n - 1; i >= 0; --i) {
+      PlanarBody& b = planar_bodies_[i];
+      b.mc = joints_[i].mass;
+      b.hc = b.h;
+      b.Kc = b.K;
+      if (i + 1 < n) {
+        const PlanarBody& child = planar_bodies_[i + 1];
+        b.mc += child.mc;
+        b.hc += child.hc;
+        b.Kc += child.Kc;
+      }
+    }
+    return;
+  }
   for (int i = n - 1; i >= 0; --i) {
     Body& b = bodies_[i];
     b.mc = joints_[i].mass;
@@ -165,26 +287,39 @@ template <int N>
 void PlantDynamicsN<N>::FactorInertia(const double* q) {
   const int n = size();
   // Composite rigid-body inertia: M_ij = S_jᵀ (I^C_i S_i) for j ≤ i (lower triangle only).
-  for (int i = 0; i < n; ++i) {
-    const Body& b = bodies_[i];
-    const Eigen::Vector3d Fn = SymmetricTimes(b.Ic, b.Sw) + b.hc.cross(b.Sv);
-    const Eigen::Vector3d Ff = b.mc * b.Sv - b.hc.cross(b.Sw);
-    for (int j = 0; j <= i; ++j) L_(i, j) = bodies_[j].Sw.dot(Fn) + bodies_[j].Sv.dot(Ff);
+  if (planar_) {
+    for (int i = 0; i < n; ++i) {
+      const PlanarBody& b = planar_bodies_[i];
+      const double sign = planar_joints_[i].sign;
+      const double Fn = b.Kc * sign + Cross(b.hc, b.Sv);
+      const Eigen::Vector2d Ff = b.mc * b.Sv + sign * Perp(b.hc);
+      for (int j = 0; j <= i; ++j) {
+        L_(i, j) = planar_joints_[j].sign * Fn + planar_bodies_[j].Sv.dot(Ff);
+      }
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const Body& b = bodies_[i];
+      const Eigen::Vector3d Fn = SymmetricTimes(b.Ic, b.Sw) + b.hc.cross(b.Sv);
+      const Eigen::Vector3d Ff = b.mc * b.Sv - b.hc.cross(b.Sw);
+      for (int j = 0; j <= i; ++j) L_(i, j) = bodies_[j].Sw.dot(Fn) + bodies_[j].Sv.dot(Ff);
+    }
   }
-  // Cholesky M = L Lᵀ in place: plain loops beat Eigen's blocked LLT at these sizes.
+  // M = L D Lᵀ in place (L's strict lower triangle over M's): plain loops beat Eigen's LDLT
+  // at these sizes, and without pivoting it needs no square root.
   for (int j = 0; j < n; ++j) {
     double d = L_(j, j);
-    for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
+    for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k) * D_[k];
     if (!(d > 0.0)) {
       factored_ = false;
       throw std::runtime_error("plant: M(q) is not positive definite (a joint moves no mass?)");
     }
-    const double l = std::sqrt(d);
-    L_(j, j) = l;
+    D_[j] = d;
+    inverse_D_[j] = 1.0 / d;
     for (int i = j + 1; i < n; ++i) {
       double v = L_(i, j);
-      for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k);
-      L_(i, j) = v / l;
+      for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k) * D_[k];
+      L_(i, j) = v * inverse_D_[j];
     }
   }
   for (int i = 0; i < n; ++i) factored_q_[i] = q[i];
@@ -195,22 +330,29 @@ template <int N>
 void PlantDynamicsN<N>::Solve(double* x) const {
   const int n = size();
   for (int i = 0; i < n; ++i) {
-    double v = x[i];
-    for (int k = 0; k < i; ++k) v -= L_(i, k) * x[k];
-    x[i] = v / L_(i, i);
+    for (int k = 0; k < i; ++k) x[i] -= L_(i, k) * x[k];
   }
+  for (int i = 0; i < n; ++i) x[i] *= inverse_D_[i];
   for (int i = n - 1; i >= 0; --i) {
-    double v = x[i];
-    for (int k = i + 1; k < n; ++k) v -= L_(k, i) * x[k];
-    x[i] = v / L_(i, i);
+    for (int k = i + 1; k < n; ++k) x[i] -= L_(k, i) * x[k];
   }
 }
 
 template <int N>
-void PlantDynamicsN<N>::Acceleration(const double* q, const double* qd, const double* tau,
-                                     double* qdd) {
+double PlantDynamicsN<N>::Friction(int i, double qd_i) const {
+  const JointData& d = joints_[i];
+  double friction = d.viscous * qd_i;
+  if (d.coulomb != 0.0) {
+    friction += d.coulomb * (coulomb_velocity_scale_ > 0.0
+                                 ? std::tanh(qd_i / coulomb_velocity_scale_)
+                                 : static_cast<double>((qd_i > 0.0) - (qd_i < 0.0)));
+  }
+  return friction;
+}
+
+template <int N>
+void PlantDynamicsN<N>::Bias(const double* qd, const double* tau, double* qdd) {
   const int n = size();
-  Kinematics(q);
   // Newton–Euler at zero acceleration: bias C q̇ + g; gravity as an upward base acceleration.
   Eigen::Vector3d vw = Eigen::Vector3d::Zero(), vv = Eigen::Vector3d::Zero();
   Eigen::Vector3d aw = Eigen::Vector3d::Zero(), av = -robot_.gravity;
@@ -235,14 +377,19 @@ void PlantDynamicsN<N>::Acceleration(const double* q, const double* qd, const do
       b.fn += bodies_[i + 1].fn;
       b.ff += bodies_[i + 1].ff;
     }
-    const JointData& d = joints_[i];
-    double friction = d.viscous * qd[i];
-    if (d.coulomb != 0.0) {
-      friction += d.coulomb * (coulomb_velocity_scale_ > 0.0
-                                   ? std::tanh(qd[i] / coulomb_velocity_scale_)
-                                   : static_cast<double>((qd[i] > 0.0) - (qd[i] < 0.0)));
-    }
-    qdd[i] = tau[i] - (b.Sw.dot(b.fn) + b.Sv.dot(b.ff)) - friction;
+    qdd[i] = tau[i] - (b.Sw.dot(b.fn) + b.Sv.dot(b.ff)) - Friction(i, qd[i]);
+  }
+}
+
+template <int N>
+void PlantDynamicsN<N>::Acceleration(const double* q, const double* qd, const double* tau,
+                                     double* qdd) {
+  if (planar_) {
+    PlanarKinematics(q);
+    PlanarBias(qd, tau, qdd);
+  } else {
+    Kinematics(q);
+    Bias(qd, tau, qdd);
   }
   Composites();
   FactorInertia(q);
@@ -256,7 +403,11 @@ void PlantDynamicsN<N>::AddAccelerationChange(const double* q, const double* del
   bool same = factored_;
   for (int i = 0; same && i < n; ++i) same = factored_q_[i] == q[i];
   if (!same) {
-    Kinematics(q);
+    if (planar_) {
+      PlanarKinematics(q);
+    } else {
+      Kinematics(q);
+    }
     Composites();
     FactorInertia(q);
   }

@@ -4,7 +4,9 @@
 /// viscous and Coulomb friction, for doubles, without heap allocation per call. It computes the
 /// same quantities as models::ForwardDynamics (composite rigid-body M, Newton–Euler bias, all in
 /// the base frame, from one forward-kinematics pass) in a workspace it owns, because the
-/// simulator calls it millions of times.
+/// simulator calls it millions of times. Planar chains (every joint revolute about the same
+/// axis u, as the papers' arms) take a path in the plane ⟂ u with scalar angular velocities and
+/// 2-vectors, about a quarter of the arithmetic (Planar()).
 
 #include <array>
 #include <type_traits>
@@ -25,9 +27,11 @@ class PlantDynamicsN {
  public:
   /// @param coulomb_velocity_scale v_s > 0 replaces sign(q̇) in the Coulomb term by
   /// tanh(q̇/v_s) [rad/s]; 0 keeps the exact sign (models::FrictionTorques).
+  /// @param allow_planar false keeps a planar chain on the general spatial path (for tests and
+  /// benchmarks that compare the two).
   /// @throws std::invalid_argument when N is fixed and differs from robot.dof().
   explicit PlantDynamicsN(const models::RobotModel<double>& robot,
-                          double coulomb_velocity_scale = 0.0);
+                          double coulomb_velocity_scale = 0.0, bool allow_planar = true);
 
   int dof() const { return n_; }
   /// Writes q̈ [rad/s²] for q [rad], q̇ [rad/s], τ [N·m], all of size n (raw arrays so the
@@ -39,6 +43,10 @@ class PlantDynamicsN {
   /// q (bitwise), and factors M(q) afresh otherwise.
   void AddAccelerationChange(const double* q, const double* delta_tau, double* qdd);
   const models::RobotModel<double>& robot() const { return robot_; }
+  /// True when every joint is revolute about ±u, u = the first joint's axis, and every R_PJ
+  /// turns about u (to 1e-12): the links then move in planes ⟂ u, rotations about u commute,
+  /// and only the plane's coordinates and each link's moment of inertia about u enter eq. (1).
+  bool Planar() const { return planar_; }
 
  private:
   // Constants of joint i and its link, unpacked once.
@@ -70,6 +78,25 @@ class PlantDynamicsN {
     Eigen::Vector3d hc;
     Symmetric3 Ic;
   };
+  // Joint i of a planar chain in coordinates (e1, e2) of the plane ⟂ u (e1 × e2 = u).
+  struct PlanarJoint {
+    double sign{1.0};                 // axis = sign · u
+    bool rotated{false};              // R_PJ ≠ 1: a turn by φ about u
+    double cos_phi{1.0}, sin_phi{0.0};
+    Eigen::Vector2d p_PJ{Eigen::Vector2d::Zero()};
+    Eigen::Vector2d com{Eigen::Vector2d::Zero()};
+    double inertia{0.0};              // uᵀ Ī u about the centre of mass [kg·m²]
+  };
+  // Body i of a planar chain: the in-plane parts of Body, the moments about u as scalars.
+  struct PlanarBody {
+    Eigen::Vector2d Sv;       // joint motion (sign, Sv): Sv = sign · o × u
+    Eigen::Vector2d h;        // first moment m c
+    double K{0.0};            // moment of inertia about the axis u through the base origin
+    double fn{0.0};           // Newton–Euler moment about u, then its subtree sum
+    Eigen::Vector2d ff;       // Newton–Euler force, then its subtree sum
+    double mc{0.0}, Kc{0.0};  // subtree mass and moment of inertia about u
+    Eigen::Vector2d hc;       // subtree first moment
+  };
   template <typename T>
   using PerJoint = std::conditional_t<N == Eigen::Dynamic, std::vector<T>,
                                       std::array<T, static_cast<std::size_t>(N > 0 ? N : 1)>>;
@@ -82,9 +109,15 @@ class PlantDynamicsN {
       return N;
     }
   }
+  bool DetectPlanar();               // fills planar_joints_ when the chain is planar
   void Kinematics(const double* q);  // S, h, I of every body from one forward pass
-  void Composites();                 // the subtree inertias mc, hc, Ic
-  void FactorInertia(const double* q);  // M = L Lᵀ from the composites, remembering q
+  void PlanarKinematics(const double* q);
+  // qdd ← τ − (C q̇ + g) − τ_f by Newton–Euler at zero acceleration.
+  void Bias(const double* qd, const double* tau, double* qdd);
+  void PlanarBias(const double* qd, const double* tau, double* qdd);
+  double Friction(int i, double qd_i) const;  // τ_f,i of eq. (1)
+  void Composites();                 // the subtree inertias mc, hc, Ic (or Kc)
+  void FactorInertia(const double* q);  // M = L D Lᵀ from the composites, remembering q
   void Solve(double* x) const;          // x ← M⁻¹ x with the current factor
 
   models::RobotModel<double> robot_;
@@ -92,9 +125,16 @@ class PlantDynamicsN {
   int n_;
   PerJoint<JointData> joints_;
   PerJoint<Body> bodies_;
+  bool planar_{false};
+  Eigen::Vector2d planar_gravity_{Eigen::Vector2d::Zero()};  // gravity's in-plane part
+  PerJoint<PlanarJoint> planar_joints_;
+  PerJoint<PlanarBody> planar_bodies_;
   Eigen::Matrix<double, N, 1> factored_q_;  // the q of the factor in L_
   bool factored_{false};
-  Eigen::Matrix<double, N, N> L_;  // Cholesky factor of M(q), lower triangle
+  // M(q) = L D Lᵀ with L unit lower triangular (strict lower triangle stored) and D diagonal,
+  // with 1/D beside it: no square roots, and the solves multiply instead of dividing.
+  Eigen::Matrix<double, N, N> L_;
+  Eigen::Matrix<double, N, 1> D_, inverse_D_;
   Eigen::Matrix<double, N, 1> rhs_;
 };
 

@@ -51,7 +51,9 @@ class Loop {
     input_.q.resize(n_);
     input_.qd.resize(n_);
     input_.qd_d = Eigen::VectorXd::Zero(n_);
+    input_.z.resize(controller.state_size());
     tau_.assign(n_, 0.0);
+    tau_cmd_.resize(n_);
   }
 
   int n() const { return n_; }
@@ -70,8 +72,8 @@ class Loop {
 
   // Evaluates the controller on input_ (already filled) and stores τ_cmd and saturated τ.
   void Control() {
-    tau_cmd_ = controller_.Torque(input_);
-    if (tau_cmd_.size() != n_ || !tau_cmd_.allFinite()) {
+    controller_.TorqueInto(input_, tau_cmd_);
+    if (!tau_cmd_.allFinite()) {
       throw std::runtime_error("simulate: controller " + controller_.Name() +
                                " returned a non-finite torque at t = " +
                                std::to_string(input_.t));
@@ -88,8 +90,8 @@ class Loop {
     trace.tau_cmd.col(j) = tau_cmd_;
   }
 
-  SimulationTrace Allocate(int samples) const {
-    SimulationTrace trace;
+  // Sizes `trace` for `samples` samples; storage of the right size is kept, not reallocated.
+  void Allocate(int samples, SimulationTrace& trace) const {
     trace.t.resize(samples);
     trace.q.resize(n_, samples);
     trace.qd.resize(n_, samples);
@@ -97,7 +99,6 @@ class Loop {
     trace.tau.resize(n_, samples);
     trace.tau_cmd.resize(n_, samples);
     trace.effort_limit = limit_;
-    return trace;
   }
 
   controllers::ControllerInput& input() { return input_; }
@@ -136,7 +137,7 @@ using SampledState =
 // new derivative is the old one plus M(q)⁻¹ Δτ, with M factored at that very state by the last
 // stage (PlantDynamicsN::AddAccelerationChange): six evaluations per period instead of seven.
 template <int N>
-SimulationTrace SimulateSampled(Loop& loop) {
+void SimulateSampled(Loop& loop, SimulationTrace& trace) {
   using State = SampledState<N>;
   const int n = loop.n();
   const SimulatorOptions& options = loop.options();
@@ -145,7 +146,7 @@ SimulationTrace SimulateSampled(Loop& loop) {
   const int K = Periods(task.duration, T);
   const int stride = std::max(1, std::min(options.trace_stride, K));
   // Samples k = 0, stride, 2·stride, ... and K.
-  SimulationTrace trace = loop.Allocate((K + stride - 1) / stride + 1);
+  loop.Allocate((K + stride - 1) / stride + 1, trace);
   int recorded = 0;
 
   State x{}, dxdt{};
@@ -158,6 +159,7 @@ SimulationTrace SimulateSampled(Loop& loop) {
     x[n + i] = task.qd0[i];
   }
   Eigen::VectorXd z = loop.controller().InitialState();
+  Eigen::VectorXd z_dot(z.size());
   SampledVelocityEstimator estimator(options.velocity, T);
   controllers::ControllerInput& input = loop.input();
   loop.Measure(x.data(), input.q);
@@ -187,7 +189,10 @@ SimulationTrace SimulateSampled(Loop& loop) {
     loop.Control();
     if (k % stride == 0 || k == K) loop.Record(trace, recorded++, x.data());
     if (k == K) break;
-    if (z.size() > 0) z += T * loop.controller().StateDerivative(input);
+    if (z.size() > 0) {
+      loop.controller().StateDerivativeInto(input, z_dot);
+      z += T * z_dot;
+    }
 
     // The plant between samples, τ held (zero-order hold).
     if (options.integrator == Integrator::kRk4) {
@@ -220,20 +225,21 @@ SimulationTrace SimulateSampled(Loop& loop) {
       }
     }
   }
-  return trace;
 }
 
 // Dispatches to the fixed-size sampled loop for n ≤ kMaxFixedPlantDof.
 template <int N = 1>
-SimulationTrace SimulateSampledFixed(Loop& loop) {
+void SimulateSampledFixed(Loop& loop, SimulationTrace& trace) {
   if constexpr (N > kMaxFixedPlantDof) {
-    return SimulateSampled<Eigen::Dynamic>(loop);
+    SimulateSampled<Eigen::Dynamic>(loop, trace);
+  } else if (loop.n() == N) {
+    SimulateSampled<N>(loop, trace);
   } else {
-    return loop.n() == N ? SimulateSampled<N>(loop) : SimulateSampledFixed<N + 1>(loop);
+    SimulateSampledFixed<N + 1>(loop, trace);
   }
 }
 
-SimulationTrace SimulateContinuous(Loop& loop) {
+void SimulateContinuous(Loop& loop, SimulationTrace& trace) {
   const int n = loop.n();
   const SimulatorOptions& options = loop.options();
   const Task& task = loop.task();
@@ -278,8 +284,8 @@ SimulationTrace SimulateContinuous(Loop& loop) {
     for (int i = 0; i < n; ++i) ds[i] = s[n + i];
     plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
     if (m > 0) {
-      const Eigen::VectorXd z_dot = controller.StateDerivative(input);
-      for (int i = 0; i < m; ++i) ds[2 * n + i] = z_dot[i];
+      Eigen::Map<Eigen::VectorXd> z_dot(ds.data() + 2 * n, m);
+      controller.StateDerivativeInto(input, z_dot);
     }
     if (filter) {
       for (int i = 0; i < n; ++i) ds[2 * n + m + i] = a * (input.q[i] - s[2 * n + m + i]);
@@ -288,7 +294,7 @@ SimulationTrace SimulateContinuous(Loop& loop) {
 
   const double h_out = options.output_period;
   const int J = Periods(task.duration, h_out);
-  SimulationTrace trace = loop.Allocate(J + 1);
+  loop.Allocate(J + 1, trace);
   int recorded = 0;
   const auto observer = [&](const State& s, double t) {
     if (recorded > J || std::abs(t - recorded * h_out) > 1e-9 * std::max(1.0, t)) return;
@@ -326,7 +332,6 @@ SimulationTrace SimulateContinuous(Loop& loop) {
     throw std::logic_error("simulate: recorded " + std::to_string(recorded) + " of " +
                            std::to_string(J + 1) + " samples");
   }
-  return trace;
 }
 
 }  // namespace
@@ -408,6 +413,14 @@ models::RobotModel<double> PlantModel(const models::RobotModel<double>& robot,
 SimulationTrace Simulate(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Task& task,
                          const SimulatorOptions& options) {
+  SimulationTrace trace;
+  SimulateInto(robot, controller, task, options, trace);
+  return trace;
+}
+
+void SimulateInto(const models::RobotModel<double>& robot,
+                  const controllers::Controller& controller, const Task& task,
+                  const SimulatorOptions& options, SimulationTrace& trace) {
   const int n = robot.dof();
   if (const std::string m = Validate(options, n); !m.empty()) throw std::invalid_argument(m);
   if (const std::string m = Validate(task, n, "task"); !m.empty()) throw std::invalid_argument(m);
@@ -417,7 +430,11 @@ SimulationTrace Simulate(const models::RobotModel<double>& robot,
                                 std::to_string(n));
   }
   Loop loop(robot, controller, task, options);
-  return options.control_period > 0.0 ? SimulateSampledFixed(loop) : SimulateContinuous(loop);
+  if (options.control_period > 0.0) {
+    SimulateSampledFixed(loop, trace);
+  } else {
+    SimulateContinuous(loop, trace);
+  }
 }
 
 }  // namespace robocert::analysis

@@ -75,4 +75,11 @@ SimulationTrace Simulate(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Task& task,
                          const SimulatorOptions& options = {});
 
+/// Simulate() writing into `trace`, whose storage is reused when it already has the sizes of
+/// this run: for callers that run many simulations of one length (the benchmark, a basin
+/// sweep), which then neither allocate nor touch fresh memory per run.
+void SimulateInto(const models::RobotModel<double>& robot,
+                  const controllers::Controller& controller, const Task& task,
+                  const SimulatorOptions& options, SimulationTrace& trace);
+
 }  // namespace robocert::analysis

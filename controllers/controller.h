@@ -42,6 +42,14 @@ class Controller {
   virtual Eigen::VectorXd Torque(const ControllerInput& input) const = 0;
   /// ż, size state_size(); empty for memoryless laws.
   virtual Eigen::VectorXd StateDerivative(const ControllerInput& input) const;
+
+  /// Torque(input) written into `tau` (size n). The simulator calls this once per control
+  /// period; the laws of this folder override it to run without heap allocation (the ĝ term
+  /// still allocates in models::Gravity). The default calls Torque(input).
+  virtual void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const;
+  /// StateDerivative(input) written into `z_dot` (size state_size()); as TorqueInto.
+  virtual void StateDerivativeInto(const ControllerInput& input,
+                                   Eigen::Ref<Eigen::VectorXd> z_dot) const;
 };
 
 /// q̃ = q_d − q, the position error of every paper [rad].

@@ -42,23 +42,35 @@ Eigen::Vector3d FuzzyPid::Gains(int i, double q_tilde_i, double omega_i) const {
 }
 
 Eigen::VectorXd FuzzyPid::Torque(const ControllerInput& input) const {
-  const int n = dof();
-  Eigen::VectorXd tau(n);
-  for (int i = 0; i < n; ++i) {
-    const double q_tilde = input.q_d[i] - input.q[i];
-    const Eigen::Vector3d k = Gains(i, q_tilde, input.z[n + i]);
-    tau[i] = k[0] * q_tilde - k[1] * input.qd[i] + k[2] * input.z[i];
-  }
+  Eigen::VectorXd tau(dof());
+  TorqueInto(input, tau);
   return tau;
 }
 
 Eigen::VectorXd FuzzyPid::StateDerivative(const ControllerInput& input) const {
-  const int n = dof();
-  Eigen::VectorXd z_dot(2 * n);
-  const Eigen::VectorXd q_tilde = PositionError(input);
-  z_dot.head(n) = q_tilde;
-  z_dot.tail(n) = parameters_.alpha * q_tilde - input.qd;
+  Eigen::VectorXd z_dot(state_size());
+  StateDerivativeInto(input, z_dot);
   return z_dot;
+}
+
+void FuzzyPid::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const {
+  const int n = dof();
+  for (int i = 0; i < n; ++i) {
+    const double q_tilde = input.q_d[i] - input.q[i];
+    const double e = std::abs(q_tilde);
+    const double kp = kp_[i].Gain(e), kv = kv_[i].Gain(e), ki = ki_[i].Gain(std::abs(input.z[n + i]));
+    tau[i] = kp * q_tilde - kv * input.qd[i] + ki * input.z[i];
+  }
+}
+
+void FuzzyPid::StateDerivativeInto(const ControllerInput& input,
+                                   Eigen::Ref<Eigen::VectorXd> z_dot) const {
+  const int n = dof();
+  for (int i = 0; i < n; ++i) {
+    const double q_tilde = input.q_d[i] - input.q[i];
+    z_dot[i] = q_tilde;
+    z_dot[n + i] = parameters_.alpha * q_tilde - input.qd[i];
+  }
 }
 
 }  // namespace robocert::controllers

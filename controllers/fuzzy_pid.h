@@ -42,6 +42,9 @@ class FuzzyPid final : public Controller {
   int state_size() const override { return 2 * dof(); }
   Eigen::VectorXd Torque(const ControllerInput& input) const override;
   Eigen::VectorXd StateDerivative(const ControllerInput& input) const override;
+  void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const override;
+  void StateDerivativeInto(const ControllerInput& input,
+                           Eigen::Ref<Eigen::VectorXd> z_dot) const override;
 
   /// The gains (k_p, k_v, k_i) of joint i at |q̃_i| and |ω_i|, eq. (18) of each tuner.
   Eigen::Vector3d Gains(int i, double q_tilde_i, double omega_i) const;

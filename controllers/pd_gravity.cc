@@ -26,10 +26,15 @@ PdGravity::PdGravity(PdParameters parameters,
 }
 
 Eigen::VectorXd PdGravity::Torque(const ControllerInput& input) const {
-  Eigen::VectorXd tau =
-      PdTorque<double>(parameters_.Kp, parameters_.Kv, PositionError(input), input.qd);
-  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+  Eigen::VectorXd tau(dof());
+  TorqueInto(input, tau);
   return tau;
+}
+
+void PdGravity::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const {
+  // PdTorque<double> element by element, without its temporaries.
+  tau = parameters_.Kp.cwiseProduct(input.q_d - input.q) - parameters_.Kv.cwiseProduct(input.qd);
+  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
 }
 
 double PdGravity::Potential(const Eigen::VectorXd& q_tilde) const {

@@ -39,6 +39,7 @@ class PdGravity final : public Controller {
   std::string Name() const override { return gravity_model_ ? "pd-gravity" : "pd"; }
   int dof() const override { return static_cast<int>(parameters_.Kp.size()); }
   Eigen::VectorXd Torque(const ControllerInput& input) const override;
+  void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const override;
 
   /// The artificial potential ½ q̃ᵀ Kp q̃ [J] of Reyes et al. (5) (with the ½ of NOTES 1).
   double Potential(const Eigen::VectorXd& q_tilde) const;

@@ -28,14 +28,29 @@ Pid::Pid(PidParameters parameters, std::optional<models::RobotModel<double>> gra
 }
 
 Eigen::VectorXd Pid::Torque(const ControllerInput& input) const {
-  Eigen::VectorXd tau =
-      PidTorque<double>(parameters_, PositionError(input), input.qd, input.qd_d, input.z);
-  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+  Eigen::VectorXd tau(dof());
+  TorqueInto(input, tau);
   return tau;
 }
 
 Eigen::VectorXd Pid::StateDerivative(const ControllerInput& input) const {
   return PositionError(input);
+}
+
+void Pid::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const {
+  // PidTorque<double> element by element, in the same order of operations.
+  const PidParameters& p = parameters_;
+  const bool error_derivative = p.form == PidForm::kErrorDerivative;
+  for (int i = 0; i < dof(); ++i) {
+    const double e_dot = error_derivative ? input.qd_d[i] - input.qd[i] : -input.qd[i];
+    tau[i] = p.Kp[i] * (input.q_d[i] - input.q[i]) + p.Ki[i] * input.z[i] + p.Kd[i] * e_dot;
+  }
+  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+}
+
+void Pid::StateDerivativeInto(const ControllerInput& input,
+                              Eigen::Ref<Eigen::VectorXd> z_dot) const {
+  z_dot = input.q_d - input.q;
 }
 
 }  // namespace robocert::controllers

@@ -57,6 +57,9 @@ class Pid final : public Controller {
   int state_size() const override { return dof(); }
   Eigen::VectorXd Torque(const ControllerInput& input) const override;
   Eigen::VectorXd StateDerivative(const ControllerInput& input) const override;
+  void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const override;
+  void StateDerivativeInto(const ControllerInput& input,
+                           Eigen::Ref<Eigen::VectorXd> z_dot) const override;
   const PidParameters& parameters() const { return parameters_; }
 
  private:

@@ -25,9 +25,19 @@ ReyesFamily::ReyesFamily(ReyesParameters parameters,
 }
 
 Eigen::VectorXd ReyesFamily::Torque(const ControllerInput& input) const {
-  Eigen::VectorXd tau = ReyesTorque<double>(parameters_, PositionError(input), input.qd);
-  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
+  Eigen::VectorXd tau(dof());
+  TorqueInto(input, tau);
   return tau;
+}
+
+void ReyesFamily::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const {
+  // ReyesTorque<double> element by element, without its temporaries.
+  const ReyesParameters& p = parameters_;
+  for (int i = 0; i < dof(); ++i) {
+    tau[i] = p.Kp[i] * Shape(p.shape, p.lambda[i] * (input.q_d[i] - input.q[i])) -
+             p.Kv[i] * Shape(p.shape, p.lambda_v[i] * input.qd[i]);
+  }
+  if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q);
 }
 
 double ReyesFamily::Potential(const Eigen::VectorXd& q_tilde) const {

@@ -47,6 +47,7 @@ class ReyesFamily final : public Controller {
   std::string Name() const override { return "reyes-" + ToString(parameters_.shape); }
   int dof() const override { return static_cast<int>(parameters_.Kp.size()); }
   Eigen::VectorXd Torque(const ControllerInput& input) const override;
+  void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const override;
 
   /// U(Kp, q̃) = Σ (k_pi/λ_i) F(λ_i q̃_i) [J]: positive definite, ∇U = Kp f(Λ q̃).
   double Potential(const Eigen::VectorXd& q_tilde) const;

@@ -35,22 +35,38 @@ SummedPid::SummedPid(SummedPidParameters parameters,
 }
 
 Eigen::VectorXd SummedPid::Torque(const ControllerInput& input) const {
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n_);
-  const Eigen::VectorXd e = PositionError(input);
-  for (const PidParameters& term : parameters_.terms) {
-    PidParameters li_yu = term;
-    li_yu.form = PidForm::kErrorDerivative;
-    u += PidTorque<double>(li_yu, e, input.qd, input.qd_d, input.z);
-  }
-  if (gravity_model_) {
-    const Eigen::VectorXd g_hat = models::Gravity(*gravity_model_, input.q);
-    u += parameters_.gravity_sign == LiYuGravitySign::kCompensate ? g_hat : Eigen::VectorXd(-g_hat);
-  }
+  Eigen::VectorXd u(n_);
+  TorqueInto(input, u);
   return u;
 }
 
 Eigen::VectorXd SummedPid::StateDerivative(const ControllerInput& input) const {
   return PositionError(input);
+}
+
+void SummedPid::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> u) const {
+  // Σ of the terms' PidTorque<double> in the error-derivative form, term by term as written
+  // (not total_), so the sum is the paper's U = PD₀ + PID₁ + PID₂ to the last bit.
+  u.setZero();
+  for (const PidParameters& term : parameters_.terms) {
+    for (int i = 0; i < n_; ++i) {
+      u[i] += term.Kp[i] * (input.q_d[i] - input.q[i]) + term.Ki[i] * input.z[i] +
+              term.Kd[i] * (input.qd_d[i] - input.qd[i]);
+    }
+  }
+  if (gravity_model_) {
+    const Eigen::VectorXd g_hat = models::Gravity(*gravity_model_, input.q);
+    if (parameters_.gravity_sign == LiYuGravitySign::kCompensate) {
+      u += g_hat;
+    } else {
+      u -= g_hat;
+    }
+  }
+}
+
+void SummedPid::StateDerivativeInto(const ControllerInput& input,
+                                    Eigen::Ref<Eigen::VectorXd> z_dot) const {
+  z_dot = input.q_d - input.q;
 }
 
 }  // namespace robocert::controllers

@@ -48,6 +48,9 @@ class SummedPid final : public Controller {
   int state_size() const override { return n_; }
   Eigen::VectorXd Torque(const ControllerInput& input) const override;
   Eigen::VectorXd StateDerivative(const ControllerInput& input) const override;
+  void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const override;
+  void StateDerivativeInto(const ControllerInput& input,
+                           Eigen::Ref<Eigen::VectorXd> z_dot) const override;
 
   /// The single PID with the summed gains Σ Kp_j, Σ Ki_j, Σ Kd_j.
   const PidParameters& total() const { return total_; }

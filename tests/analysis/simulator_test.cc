@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -90,6 +91,60 @@ void ExpectFixedPlantAgrees(const models::RobotModel<double>& robot, std::mt1993
     dynamic.AddAccelerationChange(q.data(), dtau.data(), d.data());  // must refactor at q
     fixed.Acceleration(q.data(), qd.data(), tau2.data(), c.data());
     EXPECT_LT((d - c).norm(), 1e-10 * (1 + c.norm()));
+  }
+}
+
+// A random planar chain: every joint turns about ±u (a random unit vector), every R_PJ is a
+// turn about u, and offsets, centres of mass, inertias and gravity are general 3-D (their parts
+// along u must not matter).
+models::RobotModel<double> RandomPlanarChain(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), mass(0.5, 5.0);
+  const Eigen::Vector3d u = testing::RandomVector(rng, 1.0).normalized();
+  models::RobotModel<double> robot;
+  robot.name = "random-planar-chain";
+  robot.gravity = testing::RandomVector(rng, 1.0).normalized() * 9.81;
+  for (int i = 0; i < n; ++i) {
+    models::Joint<double> joint;
+    joint.name = "j" + std::to_string(i);
+    joint.R_PJ = i % 2 == 0 ? Eigen::Matrix3d(Eigen::AngleAxisd(angle(rng), u))
+                            : Eigen::Matrix3d::Identity();
+    joint.p_PJ = testing::RandomVector(rng, 0.4);
+    joint.axis = i == 2 ? Eigen::Vector3d(-u) : u;
+    robot.joints.push_back(joint);
+    robot.links.push_back({"l" + std::to_string(i), mass(rng), testing::RandomVector(rng, 0.3),
+                           testing::RandomInertia(rng)});
+  }
+  return models::Validated(robot);
+}
+
+TEST(PlantDynamics, PlanarChainsTakeThePlanarPathAndAgreeWithModelsForwardDynamics) {
+  std::mt19937 rng(7);
+  EXPECT_TRUE(PlantDynamics(testing::CiceseArm()).Planar());
+  EXPECT_FALSE(PlantDynamics(testing::RandomChain(3, rng)).Planar());
+  for (int trial = 0; trial < 5; ++trial) {
+    models::RobotModel<double> robot = RandomPlanarChain(4, rng);
+    for (auto& joint : robot.joints) {
+      joint.viscous_friction = 0.3;
+      joint.coulomb_friction = 0.2;
+    }
+    PlantDynamicsN<4> plant(robot);
+    PlantDynamicsN<4> spatial(robot, 0.0, /*allow_planar=*/false);
+    ASSERT_TRUE(plant.Planar());
+    ASSERT_FALSE(spatial.Planar());
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::VectorXd q = testing::RandomState(4, rng);
+      const Eigen::VectorXd qd = testing::RandomState(4, rng);
+      const Eigen::VectorXd tau = testing::RandomState(4, rng, 10.0);
+      Eigen::VectorXd qdd(4);
+      plant.Acceleration(q.data(), qd.data(), tau.data(), qdd.data());
+      const Eigen::VectorXd expected = models::ForwardDynamics(robot, q, qd, tau);
+      // All three are exact formulas evaluated in double: agreement to rounding.
+      EXPECT_LT((qdd - expected).norm(), 1e-9 * (1 + expected.norm()));
+      Eigen::VectorXd qdd_spatial(4);
+      spatial.Acceleration(q.data(), qd.data(), tau.data(), qdd_spatial.data());
+      EXPECT_LT((qdd - qdd_spatial).norm(), 1e-11 * (1 + qdd_spatial.norm()));
+    }
+    ExpectFixedPlantAgrees<4>(robot, rng);
   }
 }
 
