@@ -137,10 +137,10 @@ double RadiansPer(AngleUnits units) {
 }
 
 std::vector<std::string> ControllerTypes() {
-  return {"pd",         "pd-gravity",      "pid",
-          "reyes-tanh", "reyes-sinh",      "reyes-atan",
-          "reyes-switching", "jacobian-transpose", "fuzzy-pid",
-          "summed-pid"};
+  return {"pd",         "pd-gravity", "pid",
+          "reyes-tanh", "reyes-sinh", "reyes-atan",
+          "reyes-switching", "reyes-switching-task", "jacobian-transpose",
+          "fuzzy-pid", "summed-pid"};
 }
 
 ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) {
@@ -181,6 +181,16 @@ ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) 
     p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
     p.lambda = PerAngle(ReadGains(s.Required("lambda"), n, "scalings in 1/" + u.angle, true), u);
     p.sigma = ReadGains(s.Required("sigma"), n, "switching levels in N·m", true);
+    spec.parameters = p;
+  } else if (type == "reyes-switching-task") {
+    s.ExpectMap(With({"type", "kp", "lambda", "sigma", "kv", "target"}, kGravityKeys));
+    ReadGravityKeys(s, true, &spec);
+    ReyesSwitchingTaskParameters p;
+    p.Kp = ReadGains(s.Required("kp"), 3, "task-space gains in N (x, y, z)", true);
+    p.lambda = ReadGains(s.Required("lambda"), 3, "task-space scalings in 1/m (x, y, z)", true);
+    p.sigma = ReadGains(s.Required("sigma"), 3, "switching levels in N (x, y, z)", true);
+    p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
+    if (auto f = s.Optional("target")) p.target = f->Vector3("a tool-point target in m");
     spec.parameters = p;
   } else if (type == "jacobian-transpose") {
     s.ExpectMap(With({"type", "shape", "kp", "lambda", "kv", "lambda_v", "target"}, kGravityKeys));
@@ -242,6 +252,10 @@ std::unique_ptr<Controller> MakeController(const ControllerSpec& spec,
   if (const auto* p = std::get_if<JacobianTransposeParameters>(&spec.parameters)) {
     return std::make_unique<JacobianTranspose>(*p, ChangedModel(robot, spec.gravity_model),
                                                spec.gravity_compensation);
+  }
+  if (const auto* p = std::get_if<ReyesSwitchingTaskParameters>(&spec.parameters)) {
+    return std::make_unique<ReyesSwitchingTaskSpace>(*p, ChangedModel(robot, spec.gravity_model),
+                                                     spec.gravity_compensation);
   }
   if (const auto* p = std::get_if<FuzzyPidParameters>(&spec.parameters)) {
     return std::make_unique<FuzzyPid>(*p, n);

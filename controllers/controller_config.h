@@ -35,12 +35,14 @@ double RadiansPer(AngleUnits units);
 /// The parameters of one controller type.
 using ControllerParameters =
     std::variant<PdParameters, PidParameters, ReyesParameters, ReyesSwitchingParameters,
-                 JacobianTransposeParameters, FuzzyPidParameters, SummedPidParameters>;
+                 JacobianTransposeParameters, FuzzyPidParameters, SummedPidParameters,
+                 ReyesSwitchingTaskParameters>;
 
 /// A parsed `controller:` section, in SI.
 struct ControllerSpec {
   /// One of ControllerTypes(): "pd", "pd-gravity", "pid", "reyes-tanh", "reyes-sinh",
-  /// "reyes-atan", "reyes-switching", "jacobian-transpose", "fuzzy-pid", "summed-pid".
+  /// "reyes-atan", "reyes-switching", "reyes-switching-task", "jacobian-transpose", "fuzzy-pid",
+  /// "summed-pid".
   std::string type;
   ControllerParameters parameters;
   bool gravity_compensation{false};  ///< add ĝ(q) (on by default for the model-based laws)
