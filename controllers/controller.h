@@ -44,10 +44,12 @@ class Controller {
   virtual Eigen::VectorXd StateDerivative(const ControllerInput& input) const;
 
   /// Torque(input) written into `tau` (size n). The simulator calls this once per control
-  /// period; the laws of this folder override it to run without heap allocation (the ĝ term
-  /// still allocates in models::Gravity). The default calls Torque(input).
+  /// period. PdGravity, Pid, ReyesFamily, FuzzyPid and SummedPid override it to run without
+  /// heap allocation (their ĝ term, when on, still allocates inside models::Gravity); the
+  /// default calls Torque(input). @throws std::logic_error when Torque returns another size.
   virtual void TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> tau) const;
-  /// StateDerivative(input) written into `z_dot` (size state_size()); as TorqueInto.
+  /// StateDerivative(input) written into `z_dot` (size state_size()); as TorqueInto (the
+  /// laws with state override it).
   virtual void StateDerivativeInto(const ControllerInput& input,
                                    Eigen::Ref<Eigen::VectorXd> z_dot) const;
 };

@@ -330,6 +330,26 @@ TEST(Simulator, Rk4AndDopri5Agree) {
 }
 
 // trace_stride keeps every k-th sample and the last one, bit for bit.
+// SimulateInto reuses the storage of a trace of the right size, and the numbers are those of
+// a fresh Simulate (bitwise: the same arithmetic in the same order).
+TEST(Simulator, SimulateIntoReusesTheTraceAndMatchesSimulate) {
+  const auto robot = testing::CiceseArm();
+  const controllers::FuzzyPid fuzzy(testing::MezaFuzzyPid(), 2);
+  SimulatorOptions options;
+  options.control_period = 1e-3;
+  const Task task = SetpointTask(kSetpoint, 0.5, Eigen::Vector2d::Zero());
+  const SimulationTrace fresh = Simulate(robot, fuzzy, task, options);
+  SimulationTrace kept;
+  SimulateInto(robot, fuzzy, task, options, kept);
+  const double* storage = kept.q.data();
+  kept.q.setConstant(7.0);
+  SimulateInto(robot, fuzzy, task, options, kept);
+  EXPECT_EQ(kept.q.data(), storage);
+  EXPECT_EQ(kept.q, fresh.q);
+  EXPECT_EQ(kept.qd, fresh.qd);
+  EXPECT_EQ(kept.tau_cmd, fresh.tau_cmd);
+}
+
 TEST(Simulator, TraceStrideKeepsEveryKthSampleAndTheLast) {
   const auto robot = testing::CiceseArm();
   const controllers::FuzzyPid fuzzy(testing::MezaFuzzyPid(), 2);

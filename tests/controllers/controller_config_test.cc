@@ -1,5 +1,8 @@
 #include "controllers/controller_config.h"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -15,6 +18,7 @@
 #include "models/input_error.h"
 #include "models/kinematics.h"
 #include "models/yaml_reader.h"
+#include "tests/support/run_cli.h"
 #include "tests/support/test_robots.h"
 
 namespace robocert::controllers {
@@ -197,6 +201,33 @@ TEST(ControllerConfig, TaskSpaceExamplesDriveTheToolToTheirTarget) {
     EXPECT_LT((models::TipPosition(config.robot, q_end) - target).norm(), 1e-6) << name;
     // The target is x(q_d) of the task's set-point, so the joint-space metrics converge too.
     EXPECT_TRUE(analysis::ComputeMetrics(trace, config.task, config.metrics).converged) << name;
+  }
+}
+
+// `robocert simulate` on the shipped example exits 0, and on a broken copy exits 2 with the
+// key in the message (unknown key, wrong size of a Cartesian vector).
+TEST(ControllerConfig, SimulateCommandRunsTheTaskSpaceExampleAndExitsTwoOnBadKeys) {
+  EXPECT_EQ(testing::RunCli("simulate examples/reyes-switching-task.yaml").exit_code, 0);
+  const std::string example =
+      testing::ReadFile(std::string(ROBOCERT_SOURCE_DIR) + "/examples/reyes-switching-task.yaml");
+  const struct {
+    std::string from, to, key;
+  } cases[] = {
+      {"  sigma:", "  sigm:", "controller.sigm"},
+      {"target: [-0.636396103, 0, 0]", "target: [-0.636396103, 0]", "controller.target"},
+  };
+  for (const auto& c : cases) {
+    std::string text = example;
+    const std::size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    const std::string path = ::testing::TempDir() + "/robocert_task_space_" +
+                             std::to_string(::getpid()) + ".yaml";
+    std::ofstream(path) << text;
+    const testing::CliResult result = testing::RunCli("simulate '" + path + "'");
+    EXPECT_EQ(result.exit_code, 2) << c.key;
+    EXPECT_THAT(result.err, HasSubstr(c.key));
+    std::remove(path.c_str());
   }
 }
 
