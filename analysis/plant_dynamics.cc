@@ -40,14 +40,34 @@ inline void Add(Symmetric& a, const Symmetric& b) {
   a.yz += b.yz;
 }
 
-// The in-plane rotation by (c, s) = (cos θ, sin θ) and the turn by 90° about u: u × v.
-inline Eigen::Vector2d Rotate(double c, double s, const Eigen::Vector2d& v) {
-  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+// In-plane arithmetic on scalar pairs (see PlantDynamicsN::Plane).
+template <typename Plane>
+inline Plane Rotate(double c, double s, const Plane& v) {  // the turn by (cos θ, sin θ)
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
-inline Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v[1], v[0]}; }
-// (a × b) · u for in-plane a and b.
-inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a[0] * b[1] - a[1] * b[0];
+template <typename Plane>
+inline Plane Perp(const Plane& v) {  // u × v
+  return {-v.y, v.x};
+}
+template <typename Plane>
+inline Plane Plus(const Plane& a, const Plane& b) {
+  return {a.x + b.x, a.y + b.y};
+}
+template <typename Plane>
+inline Plane Minus(const Plane& a, const Plane& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+template <typename Plane>
+inline Plane Times(double k, const Plane& v) {
+  return {k * v.x, k * v.y};
+}
+template <typename Plane>
+inline double Dot(const Plane& a, const Plane& b) {
+  return a.x * b.x + a.y * b.y;
+}
+template <typename Plane>
+inline double Cross(const Plane& a, const Plane& b) {  // (a × b) · u
+  return a.x * b.y - a.y * b.x;
 }
 
 // Tolerance of the planarity test: rotations and axes read from URDF rpy carry rounding noise.
@@ -118,7 +138,7 @@ bool PlantDynamicsN<N>::DetectPlanar() {
   u.cwiseAbs().minCoeff(&k);
   const Eigen::Vector3d e1 = (Eigen::Vector3d::Unit(k) - u[k] * u).normalized();
   const Eigen::Vector3d e2 = u.cross(e1);
-  const auto plane = [&](const Eigen::Vector3d& v) { return Eigen::Vector2d(e1.dot(v), e2.dot(v)); };
+  const auto plane = [&](const Eigen::Vector3d& v) { return Plane{e1.dot(v), e2.dot(v)}; };
   planar_gravity_ = plane(robot_.gravity);
   for (int i = 0; i < n_; ++i) {
     const models::Joint<double>& joint = robot_.joints[i];
@@ -199,11 +219,11 @@ template <int N>
 void PlantDynamicsN<N>::PlanarKinematics(const double* q) {
   const int n = size();
   double c_WP = 1.0, s_WP = 0.0;
-  Eigen::Vector2d p_WP = Eigen::Vector2d::Zero();
+  Plane p_WP;
   for (int i = 0; i < n; ++i) {
     const PlanarJoint& d = planar_joints_[i];
     PlanarBody& b = planar_bodies_[i];
-    const Eigen::Vector2d o = p_WP + Rotate(c_WP, s_WP, d.p_PJ);  // the joint axis
+    const Plane o = Plus(p_WP, Rotate(c_WP, s_WP, d.p_PJ));  // the joint axis
     double c = c_WP, s = s_WP;
     if (d.rotated) {
       c = c_WP * d.cos_phi - s_WP * d.sin_phi;
@@ -213,11 +233,11 @@ void PlantDynamicsN<N>::PlanarKinematics(const double* q) {
     c_WP = c * cq - s * sq;
     s_WP = s * cq + c * sq;
     p_WP = o;
-    b.Sv = -d.sign * Perp(o);  // o × (sign u)
-    const Eigen::Vector2d com = o + Rotate(c_WP, s_WP, d.com);
+    b.Sv = Times(-d.sign, Perp(o));  // o × (sign u)
+    const Plane com = Plus(o, Rotate(c_WP, s_WP, d.com));
     const double m = joints_[i].mass;
-    b.h = m * com;
-    b.K = d.inertia + m * com.squaredNorm();
+    b.h = Times(m, com);
+    b.K = d.inertia + m * Dot(com, com);
   }
 }
 
@@ -228,26 +248,26 @@ template <int N>
 void PlantDynamicsN<N>::PlanarBias(const double* qd, const double* tau, double* qdd) {
   const int n = size();
   double w = 0.0;
-  Eigen::Vector2d vv = Eigen::Vector2d::Zero(), av = -planar_gravity_;
+  Plane vv, av = Times(-1.0, planar_gravity_);
   for (int i = 0; i < n; ++i) {
     PlanarBody& b = planar_bodies_[i];
     const double m = joints_[i].mass;
     const double jw = planar_joints_[i].sign * qd[i];
-    const Eigen::Vector2d jv = b.Sv * qd[i];
+    const Plane jv = Times(qd[i], b.Sv);
     w += jw;
-    vv += jv;
-    av += w * Perp(jv) - jw * Perp(vv);           // v ×m vJ
-    const Eigen::Vector2d Iv_f = m * vv + w * Perp(b.h);  // m v − h × ω
+    vv = Plus(vv, jv);
+    av = Plus(av, Minus(Times(w, Perp(jv)), Times(jw, Perp(vv))));  // v ×m vJ
+    const Plane Iv_f = Plus(Times(m, vv), Times(w, Perp(b.h)));    // m v − h × ω
     b.fn = Cross(b.h, av) + Cross(vv, Iv_f);
-    b.ff = m * av + w * Perp(Iv_f);
+    b.ff = Plus(Times(m, av), Times(w, Perp(Iv_f)));
   }
   for (int i = n - 1; i >= 0; --i) {
     PlanarBody& b = planar_bodies_[i];
     if (i + 1 < n) {
       b.fn += planar_bodies_[i + 1].fn;
-      b.ff += planar_bodies_[i + 1].ff;
+      b.ff = Plus(b.ff, planar_bodies_[i + 1].ff);
     }
-    qdd[i] = tau[i] - (planar_joints_[i].sign * b.fn + b.Sv.dot(b.ff)) - Friction(i, qd[i]);
+    qdd[i] = tau[i] - (planar_joints_[i].sign * b.fn + Dot(b.Sv, b.ff)) - Friction(i, qd[i]);
   }
 }
 
@@ -263,7 +283,7 @@ void PlantDynamicsN<N>::Composites() {
       if (i + 1 < n) {
         const PlanarBody& child = planar_bodies_[i + 1];
         b.mc += child.mc;
-        b.hc += child.hc;
+        b.hc = Plus(b.hc, child.hc);
         b.Kc += child.Kc;
       }
     }
@@ -292,9 +312,9 @@ void PlantDynamicsN<N>::FactorInertia(const double* q) {
       const PlanarBody& b = planar_bodies_[i];
       const double sign = planar_joints_[i].sign;
       const double Fn = b.Kc * sign + Cross(b.hc, b.Sv);
-      const Eigen::Vector2d Ff = b.mc * b.Sv + sign * Perp(b.hc);
+      const Plane Ff = Plus(Times(b.mc, b.Sv), Times(sign, Perp(b.hc)));
       for (int j = 0; j <= i; ++j) {
-        L_(i, j) = planar_joints_[j].sign * Fn + planar_bodies_[j].Sv.dot(Ff);
+        L_(i, j) = planar_joints_[j].sign * Fn + Dot(planar_bodies_[j].Sv, Ff);
       }
     }
   } else {

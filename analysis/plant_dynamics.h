@@ -78,24 +78,29 @@ class PlantDynamicsN {
     Eigen::Vector3d hc;
     Symmetric3 Ic;
   };
-  // Joint i of a planar chain in coordinates (e1, e2) of the plane ⟂ u (e1 × e2 = u).
+  // A vector of the plane ⟂ u in coordinates (e1, e2), as two plain doubles: Eigen::Vector2d
+  // temporaries built from scalars cost store-forwarding stalls that were a third of the
+  // planar path's time (perf annotate).
+  struct Plane {
+    double x{0.0}, y{0.0};
+  };
+  // Joint i of a planar chain (e1 × e2 = u).
   struct PlanarJoint {
     double sign{1.0};                 // axis = sign · u
     bool rotated{false};              // R_PJ ≠ 1: a turn by φ about u
     double cos_phi{1.0}, sin_phi{0.0};
-    Eigen::Vector2d p_PJ{Eigen::Vector2d::Zero()};
-    Eigen::Vector2d com{Eigen::Vector2d::Zero()};
+    Plane p_PJ, com;
     double inertia{0.0};              // uᵀ Ī u about the centre of mass [kg·m²]
   };
   // Body i of a planar chain: the in-plane parts of Body, the moments about u as scalars.
   struct PlanarBody {
-    Eigen::Vector2d Sv;       // joint motion (sign, Sv): Sv = sign · o × u
-    Eigen::Vector2d h;        // first moment m c
+    Plane Sv;                 // joint motion (sign, Sv): Sv = sign · o × u
+    Plane h;                  // first moment m c
     double K{0.0};            // moment of inertia about the axis u through the base origin
     double fn{0.0};           // Newton–Euler moment about u, then its subtree sum
-    Eigen::Vector2d ff;       // Newton–Euler force, then its subtree sum
+    Plane ff;                 // Newton–Euler force, then its subtree sum
     double mc{0.0}, Kc{0.0};  // subtree mass and moment of inertia about u
-    Eigen::Vector2d hc;       // subtree first moment
+    Plane hc;                 // subtree first moment
   };
   template <typename T>
   using PerJoint = std::conditional_t<N == Eigen::Dynamic, std::vector<T>,
@@ -126,7 +131,7 @@ class PlantDynamicsN {
   PerJoint<JointData> joints_;
   PerJoint<Body> bodies_;
   bool planar_{false};
-  Eigen::Vector2d planar_gravity_{Eigen::Vector2d::Zero()};  // gravity's in-plane part
+  Plane planar_gravity_;  // gravity's in-plane part
   PerJoint<PlanarJoint> planar_joints_;
   PerJoint<PlanarBody> planar_bodies_;
   Eigen::Matrix<double, N, 1> factored_q_;  // the q of the factor in L_
