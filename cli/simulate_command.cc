@@ -15,7 +15,7 @@
 #include "analysis/trace_csv.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
-#include "models/version.h"
+#include "reports/provenance.h"
 
 namespace robocert::cli {
 namespace {
@@ -107,10 +107,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
     if (options->json) {
       nlohmann::json steps = nlohmann::json::array();
       for (const analysis::StepMetrics& s : metrics.steps) steps.push_back(MetricsJson(s));
-      const nlohmann::json record = {
-          {"robocert_version", Version()},
-          {"git_commit", GitCommit()},
-          {"config", options->config},
+      nlohmann::json record = reports::ToJson(reports::MakeProvenance(options->config));
+      record.update(nlohmann::json{
           {"robot", config.robot.name},
           {"controller", controller->Name()},
           {"units", "SI: rad, s, N·m"},
@@ -121,7 +119,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
           {"l2_norm", metrics.l2_norm},
           {"l2", List(metrics.l2)},
           {"max_abs_torque", List(metrics.max_abs_torque)},
-          {"metrics", steps}};
+          {"metrics", steps}});
       std::cout << record.dump(2) << "\n";
     } else {
       PrintTable(config, metrics, std::cout);

@@ -1,0 +1,141 @@
+#include "reports/record.h"
+
+#include <algorithm>
+#include <numbers>
+
+#include "reports/json_values.h"
+
+namespace robocert::reports {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+nlohmann::json EnclosureJson(const analysis::Enclosure& e) {
+  return {{"lower", Number(e.lower)}, {"upper", Number(e.upper)}, {"gap", Number(e.gap)},
+          {"reached_gap", e.reached_gap}, {"method", e.method}};
+}
+
+nlohmann::json EnclosuresJson(const std::vector<analysis::Enclosure>& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& e : v) j.push_back(EnclosureJson(e));
+  return j;
+}
+
+nlohmann::json RegionJson(const proofs::MezaRegion& r) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : r.steps)
+    steps.push_back({{"setpoint_deg", List(s.setpoint * kDeg)},
+                     {"omega_shift", List(s.omega_shift)},
+                     {"zero_integral_start_covered", s.zero_integral_start_covered}});
+  return {{"level", r.level},
+          {"ball_radius", r.ball_radius},
+          {"eta", Number(r.eta)},
+          {"epsilon", Number(r.epsilon)},
+          {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
+          {"guaranteed_initial_error_deg", {{"per_joint_axis", List(r.q_tilde_axis * kDeg)},
+                                            {"all_joints_at_once", r.q_tilde_cube * kDeg}}},
+          {"qd_axis", List(r.qd_axis)},
+          {"omega_axis", List(r.omega_axis)},
+          {"steps", steps}};
+}
+
+nlohmann::json FalsificationJson(const std::optional<proofs::FalsificationResult>& f) {
+  if (!f) return {{"samples", 0}, {"converged", 0}, {"counterexample", nullptr}};
+  nlohmann::json ce = nullptr;
+  if (const auto& c = f->counterexample)
+    ce = {{"kind", c->kind}, {"step", c->step}, {"state", List(c->state)},
+          {"value", Number(c->value)}, {"message", c->message}};
+  return {{"samples", f->samples}, {"converged", f->converged},
+          {"vdot_samples", f->vdot_samples},
+          {"vdot_max_normalized", Number(f->vdot_max_normalized)},
+          {"counterexample", ce}, {"method", f->method}, {"seconds", f->seconds}};
+}
+
+// margin / |rhs|: how close an obligation that holds came to failing, comparable across
+// obligations with different units.
+double RelativeMargin(const proofs::Obligation& o) {
+  const double scale = std::max({std::abs(o.rhs.upper), std::abs(o.rhs.lower), 1e-300});
+  return o.margin / scale;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const proofs::Obligation& o) {
+  return {{"id", o.equation},
+          {"name", o.id},
+          {"equation", o.equation},
+          {"joint", o.joint >= 0 ? nlohmann::json(o.joint + 1) : nlohmann::json(nullptr)},
+          {"reading", o.reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.reading)},
+          {"decides", o.decides},
+          {"status", proofs::ToString(o.status)},
+          {"statement", o.statement},
+          {"lhs", {Number(o.lhs.lower), Number(o.lhs.upper)}},
+          {"rhs", {Number(o.rhs.lower), Number(o.rhs.upper)}},
+          {"margin", Number(o.margin)},
+          {"uses", o.uses},
+          {"message", o.message}};
+}
+
+nlohmann::json ToJson(const analysis::JointSpaceBounds& b) {
+  return {{"robot", b.robot_name},
+          {"model_hash", b.model_hash},
+          {"rel_gap", b.options.rel_gap},
+          {"time_limit", b.options.time_limit},
+          {"time_limit_hit", b.time_limit_hit},
+          {"seconds", b.seconds},
+          {"from_cache", b.from_cache},
+          {"gravity_jacobian_row_sum", EnclosuresJson(b.gravity_jacobian_row_sum)},
+          {"inertia_row_sum", EnclosuresJson(b.inertia_row_sum)},
+          {"coriolis_constant", EnclosureJson(b.coriolis_constant)},
+          {"gravity_lipschitz", EnclosureJson(b.gravity_lipschitz)},
+          {"gravity_abs_max", EnclosuresJson(b.gravity_abs_max)},
+          {"inertia_eigen_min", EnclosureJson(b.inertia_eigen_min)},
+          {"inertia_eigen_max", EnclosureJson(b.inertia_eigen_max)}};
+}
+
+nlohmann::json ToJson(const CertifyRecord& record) {
+  const proofs::Certificate& c = record.certificate;
+  nlohmann::json obligations = nlohmann::json::array();
+  for (const auto& o : c.theorem.obligations) obligations.push_back(ToJson(o));
+  nlohmann::json j = ToJson(record.provenance);
+  j["robot"] = record.config.robot.name;
+  j["controller"] = record.config.controller.type;
+  j["verdict"] = proofs::ToString(c.verdict);
+  j["reason"] = c.reason;
+  j["theorem"] = c.theorem.theorem;
+  j["notes"] = c.theorem.notes;
+  j["obligations"] = obligations;
+  j["seconds"] = record.seconds;
+  j["alpha"] = nullptr;
+  j["eta"] = nullptr;
+  j["region_of_attraction"] = nullptr;
+  if (const auto& m = c.theorem.meza) {
+    j["alpha"] = {{"lower", Number(m->alpha_sound.lower)},
+                  {"upper", Number(m->alpha_sound.upper)},
+                  {"chosen", Number(m->alpha)},
+                  {"choice", m->alpha_choice},
+                  {"literal", {{"lower", Number(m->alpha_literal.lower)},
+                               {"upper", Number(m->alpha_literal.upper)}}}};
+    j["eta"] = Number(m->eta);
+    j["epsilon"] = Number(m->epsilon);
+  }
+  if (const auto& r = c.region; r && r->valid) j["region_of_attraction"] = RegionJson(*r);
+  if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound)
+    j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
+  j["falsification"] = FalsificationJson(c.falsification);
+  j["bounds"] = record.bounds ? ToJson(*record.bounds) : nlohmann::json(nullptr);
+  return j;
+}
+
+std::optional<proofs::Obligation> DecidingObligation(const proofs::Certificate& certificate) {
+  const auto& all = certificate.theorem.obligations;
+  for (const proofs::Status wanted : {proofs::Status::kFails, proofs::Status::kInconclusive})
+    for (const auto& o : all)
+      if (o.decides && o.status == wanted) return o;
+  std::optional<proofs::Obligation> tightest;
+  for (const auto& o : all)
+    if (o.decides && (!tightest || RelativeMargin(o) < RelativeMargin(*tightest))) tightest = o;
+  return tightest;
+}
+
+}  // namespace robocert::reports

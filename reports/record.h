@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The record of one `robocert certify` run as one value, and its JSON form (the `--json` file
+/// and DIR/record.json of `--report`). docs/ci-gate.md lists the keys a gate may rely on.
+
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/config.h"
+#include "analysis/joint_space_bounds.h"
+#include "proofs/certificate.h"
+#include "reports/provenance.h"
+
+namespace robocert::reports {
+
+/// Everything a certify run produced, with what it was run on.
+struct CertifyRecord {
+  Provenance provenance;
+  analysis::Config config;
+  /// The joint-space bounds; empty when they could not be computed (then the verdict is
+  /// inconclusive and certificate.reason says why).
+  std::optional<analysis::JointSpaceBounds> bounds;
+  proofs::Certificate certificate;
+  double seconds{0.0};  ///< wall time of the run [s]
+};
+
+/// The record as JSON: the provenance keys (provenance.h), robot, controller, verdict, reason,
+/// theorem, notes, obligations, alpha, eta, epsilon, region_of_attraction,
+/// steady_state_error_bound_deg (PD family, when known), falsification, bounds, seconds.
+/// Angles at the edge are in degrees and say so (`_deg`); everything else is SI.
+nlohmann::json ToJson(const CertifyRecord& record);
+
+/// One obligation as JSON: id (the equation label), name, equation, joint (1-based or null),
+/// reading, decides, status, statement, lhs and rhs as [lower, upper], margin, uses, message.
+nlohmann::json ToJson(const proofs::Obligation& obligation);
+
+/// The bounds as JSON: robot, model_hash, rel_gap, time_limit, time_limit_hit, seconds,
+/// from_cache and each enclosure as {lower, upper, gap, reached_gap, method}.
+nlohmann::json ToJson(const analysis::JointSpaceBounds& bounds);
+
+/// The obligation that decided the verdict: the first failing deciding obligation, else the
+/// first inconclusive one, else (all hold) the tightest, i.e. the one with the smallest margin
+/// relative to |rhs|. Empty when there are no deciding obligations.
+std::optional<proofs::Obligation> DecidingObligation(const proofs::Certificate& certificate);
+
+}  // namespace robocert::reports
