@@ -1,163 +1,30 @@
-/// `robocert certify CONFIG [--json FILE] [--junit FILE] [--rel-gap G] [--time-limit S]
-/// [--no-cache]`: the verdict of the stability theorem that covers the config's controller
-/// (proofs/certificate.h). Exit 0 certified, 1 rejected or refuted, 2 bad input, 3 inconclusive.
+/// `robocert certify CONFIG [--json FILE] [--junit FILE] [--report DIR] [--rel-gap G]
+/// [--time-limit S] [--no-cache]`: the verdict of the stability theorem that covers the config's
+/// controller (proofs/certificate.h). Exit 0 certified, 1 rejected or refuted, 2 bad input, 3
+/// inconclusive. The record and the report are built in reports/; this file parses the
+/// arguments and writes the files.
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
-#include "models/version.h"
 #include "proofs/certificate.h"
+#include "reports/certify_report.h"
 #include "reports/junit.h"
+#include "reports/record.h"
+#include "reports/report_directory.h"
 
 namespace robocert::cli {
 namespace {
 
-// Infinite and NaN numbers have no JSON form: null.
-nlohmann::json Number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-nlohmann::json List(const Eigen::VectorXd& v) {
-  nlohmann::json list = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) list.push_back(Number(v[i]));
-  return list;
-}
-
-std::string FileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const unsigned char c : text.str()) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
-}
-
-nlohmann::json ObligationJson(const proofs::Obligation& o) {
-  return {{"id", o.equation},
-          {"name", o.id},
-          {"equation", o.equation},
-          {"joint", o.joint >= 0 ? nlohmann::json(o.joint + 1) : nlohmann::json(nullptr)},
-          {"reading", o.reading.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.reading)},
-          {"decides", o.decides},
-          {"status", proofs::ToString(o.status)},
-          {"statement", o.statement},
-          {"lhs", {Number(o.lhs.lower), Number(o.lhs.upper)}},
-          {"rhs", {Number(o.rhs.lower), Number(o.rhs.upper)}},
-          {"margin", Number(o.margin)},
-          {"uses", o.uses},
-          {"message", o.message}};
-}
-
-nlohmann::json EnclosureJson(const analysis::Enclosure& e) {
-  return {{"lower", Number(e.lower)}, {"upper", Number(e.upper)}, {"gap", Number(e.gap)},
-          {"reached_gap", e.reached_gap}, {"method", e.method}};
-}
-
-nlohmann::json EnclosuresJson(const std::vector<analysis::Enclosure>& v) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& e : v) j.push_back(EnclosureJson(e));
-  return j;
-}
-
-nlohmann::json BoundsJson(const analysis::JointSpaceBounds& b) {
-  return {{"robot", b.robot_name},
-          {"model_hash", b.model_hash},
-          {"rel_gap", b.options.rel_gap},
-          {"time_limit", b.options.time_limit},
-          {"time_limit_hit", b.time_limit_hit},
-          {"seconds", b.seconds},
-          {"from_cache", b.from_cache},
-          {"gravity_jacobian_row_sum", EnclosuresJson(b.gravity_jacobian_row_sum)},
-          {"inertia_row_sum", EnclosuresJson(b.inertia_row_sum)},
-          {"coriolis_constant", EnclosureJson(b.coriolis_constant)},
-          {"gravity_lipschitz", EnclosureJson(b.gravity_lipschitz)},
-          {"gravity_abs_max", EnclosuresJson(b.gravity_abs_max)},
-          {"inertia_eigen_min", EnclosureJson(b.inertia_eigen_min)},
-          {"inertia_eigen_max", EnclosureJson(b.inertia_eigen_max)}};
-}
-
 constexpr double kDeg = 180.0 / M_PI;
-
-nlohmann::json RecordJson(const std::string& path, const analysis::Config& config,
-                          const std::optional<analysis::JointSpaceBounds>& bounds,
-                          const proofs::Certificate& c, double seconds) {
-  nlohmann::json obligations = nlohmann::json::array();
-  for (const auto& o : c.theorem.obligations) obligations.push_back(ObligationJson(o));
-  nlohmann::json j = {{"robocert_version", Version()},
-                      {"git_commit", GitCommit()},
-                      {"config", path},
-                      {"config_hash", FileHash(path)},
-                      {"robot", config.robot.name},
-                      {"controller", config.controller.type},
-                      {"verdict", proofs::ToString(c.verdict)},
-                      {"reason", c.reason},
-                      {"theorem", c.theorem.theorem},
-                      {"notes", c.theorem.notes},
-                      {"obligations", obligations},
-                      {"seconds", seconds}};
-  j["alpha"] = nullptr;
-  j["eta"] = nullptr;
-  j["region_of_attraction"] = nullptr;
-  if (const auto& m = c.theorem.meza) {
-    j["alpha"] = {{"lower", Number(m->alpha_sound.lower)},
-                  {"upper", Number(m->alpha_sound.upper)},
-                  {"chosen", Number(m->alpha)},
-                  {"choice", m->alpha_choice},
-                  {"literal", {{"lower", Number(m->alpha_literal.lower)},
-                               {"upper", Number(m->alpha_literal.upper)}}}};
-    j["eta"] = Number(m->eta);
-    j["epsilon"] = Number(m->epsilon);
-  }
-  if (const auto& r = c.region; r && r->valid) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& s : r->steps)
-      steps.push_back({{"setpoint_deg", List(s.setpoint * kDeg)},
-                       {"omega_shift", List(s.omega_shift)},
-                       {"zero_integral_start_covered", s.zero_integral_start_covered}});
-    j["region_of_attraction"] = {
-        {"level", r->level},
-        {"ball_radius", r->ball_radius},
-        {"eta", Number(r->eta)},
-        {"epsilon", Number(r->epsilon)},
-        {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
-        {"guaranteed_initial_error_deg", {{"per_joint_axis", List(r->q_tilde_axis * kDeg)},
-                                          {"all_joints_at_once", r->q_tilde_cube * kDeg}}},
-        {"qd_axis", List(r->qd_axis)},
-        {"omega_axis", List(r->omega_axis)},
-        {"steps", steps}};
-  }
-  if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound)
-    j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
-  if (const auto& f = c.falsification) {
-    nlohmann::json ce = nullptr;
-    if (f->counterexample)
-      ce = {{"kind", f->counterexample->kind}, {"step", f->counterexample->step},
-            {"state", List(f->counterexample->state)}, {"value", Number(f->counterexample->value)},
-            {"message", f->counterexample->message}};
-    j["falsification"] = {{"samples", f->samples}, {"converged", f->converged},
-                          {"vdot_samples", f->vdot_samples},
-                          {"vdot_max_normalized", Number(f->vdot_max_normalized)},
-                          {"counterexample", ce}, {"method", f->method}, {"seconds", f->seconds}};
-  } else {
-    j["falsification"] = {{"samples", 0}, {"converged", 0}, {"counterexample", nullptr}};
-  }
-  j["bounds"] = bounds ? BoundsJson(*bounds) : nlohmann::json(nullptr);
-  return j;
-}
 
 void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
   std::string verdict = proofs::ToString(c.verdict);
@@ -204,9 +71,12 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
 
 void AddCertifyCommand(CLI::App& app, int* exit_code) {
   struct Options {
-    std::string config, json, junit;
+    std::string config, json, junit, report, gnuplot;
     std::optional<double> rel_gap, time_limit;
     bool no_cache{false};
+    int report_grid{reports::ReportOptions{}.basin_grid};
+    double report_range_deg{reports::ReportOptions{}.basin_range * kDeg};
+    double report_horizon{reports::ReportOptions{}.basin_horizon};
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -217,8 +87,34 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   command->add_option("--rel-gap", options->rel_gap, "target relative gap of the bounds (overrides certify.rel_gap)");
   command->add_option("--time-limit", options->time_limit, "time budget of the bounds [s] (overrides certify.time_limit)");
   command->add_flag("--no-cache", options->no_cache, "compute the bounds even when a cached result exists");
+  command->add_option("--report", options->report,
+                      "write report.html, report.md, record.json and the plots (SVG) here");
+  command->add_option("--report-grid", options->report_grid,
+                      "report: basin grid points per axis on the (q~1, q~2) slice")
+      ->capture_default_str();
+  command->add_option("--report-range-deg", options->report_range_deg,
+                      "report: basin half-width R, q~ in [-R, R] degrees")
+      ->capture_default_str();
+  command->add_option("--report-horizon", options->report_horizon,
+                      "report: simulated time per basin start [s]")
+      ->capture_default_str();
+  command->add_option("--gnuplot", options->gnuplot,
+                      "report: the gnuplot executable (default: $ROBOCERT_GNUPLOT, else gnuplot)");
   command->callback([options, exit_code] {
     const auto start = std::chrono::steady_clock::now();
+    reports::ReportOptions report_options;
+    if (!options->report.empty()) {  // arguments first, before any work
+      report_options.basin_grid = options->report_grid;
+      report_options.basin_range = options->report_range_deg / kDeg;
+      report_options.basin_horizon = options->report_horizon;
+      const char* from_env = std::getenv("ROBOCERT_GNUPLOT");
+      report_options.gnuplot.binary = !options->gnuplot.empty() ? options->gnuplot
+                                      : from_env && *from_env   ? from_env
+                                                                : "gnuplot";
+      if (const std::string m = reports::Validate(report_options); !m.empty())
+        throw InputError("command line", m.substr(0, m.find(' ')), m);
+      reports::PrepareReportDirectory(options->report);
+    }
     const analysis::Config config = analysis::LoadConfig(options->config);
     analysis::BoundsOptions bounds_options;
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
@@ -240,10 +136,19 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     PrintSummary(certificate, std::cout);
+    const reports::CertifyRecord record{reports::MakeProvenance(options->config), config, bounds,
+                                        certificate, seconds};
+    const nlohmann::json record_json = reports::ToJson(record);
     if (!options->json.empty()) {
       std::ofstream out(options->json);
       if (!out) throw InputError("--json", "", "a writable file", options->json);
-      out << RecordJson(options->config, config, bounds, certificate, seconds).dump(2) << "\n";
+      out << record_json.dump(2) << "\n";
+    }
+    if (!options->report.empty()) {
+      const reports::Document report =
+          reports::BuildCertifyReport(record, report_options, std::nullopt);
+      reports::WriteReportDirectory(options->report, report, record_json);
+      std::cout << "report: " << options->report << "/report.html\n";
     }
     if (!options->junit.empty()) {
       std::ofstream out(options->junit);

@@ -1,0 +1,464 @@
+#include "reports/certify_report.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "analysis/metrics.h"
+#include "analysis/simulator.h"
+#include "controllers/controller_config.h"
+#include "reports/number_format.h"
+#include "reports/report_plots.h"
+
+namespace robocert::reports {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string Degrees(double rad) { return FormatNumber(rad * kDeg, 4); }
+
+std::string JointLabel(const proofs::Obligation& o) {
+  return o.joint >= 0 ? std::to_string(o.joint + 1) : "-";
+}
+
+std::string OptionalNumber(const std::optional<double>& x, double scale = 1.0) {
+  return x ? FormatNumber(*x * scale, 4) : "-";
+}
+
+// ---- the sections, in the order ----
+
+std::string Headline(const CertifyRecord& record) {
+  const proofs::Certificate& c = record.certificate;
+  std::string line = Upper(proofs::ToString(c.verdict)) + " — " +
+                     (c.theorem.theorem.empty() ? std::string("no theorem") : c.theorem.theorem);
+  if (c.verdict == proofs::Verdict::kRefuted && c.falsification && c.falsification->counterexample)
+    return line + ": counterexample (" + c.falsification->counterexample->kind + ")";
+  if (const auto o = DecidingObligation(c)) {
+    const bool holds = o->status == proofs::Status::kHolds;
+    line += std::string(": ") + (holds ? "tightest obligation " : "deciding obligation ") +
+            o->equation + (o->joint >= 0 ? " joint " + JointLabel(*o) : "") +
+            (o->reading.empty() ? "" : " (" + o->reading + " reading)") + " " +
+            proofs::ToString(o->status) + ", margin " + FormatLower(o->margin, 4);
+  }
+  return line;
+}
+
+Section VerdictSection(const CertifyRecord& record) {
+  const proofs::Certificate& c = record.certificate;
+  Section s{"Verdict", {}};
+  s.blocks.push_back(Paragraph{"Verdict: " + proofs::ToString(c.verdict) + " — " + c.reason + "."});
+  if (const auto o = DecidingObligation(c))
+    s.blocks.push_back(Paragraph{
+        (o->status == proofs::Status::kHolds
+             ? "Every deciding obligation holds; the tightest (smallest margin relative to its "
+               "right side) is "
+             : "Decided by ") +
+        o->id + " " + o->equation + (o->joint >= 0 ? ", joint " + JointLabel(*o) : "") + ": " +
+        o->statement + "; margin " + FormatLower(o->margin) + " (a guaranteed lower bound of lhs − rhs)."});
+  if (!c.theorem.notes.empty()) s.blocks.push_back(BulletList{c.theorem.notes});
+  return s;
+}
+
+Section RobotSection(const CertifyRecord& record) {
+  const auto& robot = record.config.robot;
+  Section s{"Robot", {}};
+  s.blocks.push_back(Paragraph{"Robot " + robot.name + ", " + std::to_string(robot.dof()) +
+                               " joints, model hash " + models::ModelHash(robot) +
+                               " (from the config's robot: " + record.config.robot_name + ")."});
+  Table t{{"joint", "name", "type", "lower [deg or m]", "upper [deg or m]",
+           "velocity limit [rad/s or m/s]", "effort limit [N·m or N]"},
+          {}};
+  for (int i = 0; i < robot.dof(); ++i) {
+    const auto& j = robot.joints[i];
+    const double scale = j.type == models::JointType::kRevolute ? kDeg : 1.0;
+    t.rows.push_back({std::to_string(i + 1), j.name, models::ToString(j.type),
+                      FormatNumber(j.position_lower * scale, 5),
+                      FormatNumber(j.position_upper * scale, 5), FormatNumber(j.velocity_limit, 5),
+                      FormatNumber(j.effort_limit, 5)});
+  }
+  s.blocks.push_back(t);
+  return s;
+}
+
+void AddFuzzyTuners(const controllers::FuzzyPidParameters& p, const GnuplotOptions& gnuplot,
+                    Section* s) {
+  Table t{{"joint", "gain", "input", "breakpoints p1..p4", "outputs k1, k2, k3 [SI]"}, {}};
+  struct Gain {
+    const char* name;
+    const char* input;
+    const char* unit;
+    const controllers::FuzzyTunerParameters controllers::FuzzyPidJoint::*member;
+  };
+  const Gain gains[] = {{"kp", "|q̃| [deg]", "N·m/rad", &controllers::FuzzyPidJoint::kp},
+                        {"kv", "|q̃| [deg]", "N·m·s/rad", &controllers::FuzzyPidJoint::kv},
+                        {"ki", "|ω| [deg·s]", "N·m/(rad·s)", &controllers::FuzzyPidJoint::ki}};
+  std::vector<Block> figures;
+  for (std::size_t i = 0; i < p.joints.size(); ++i) {
+    for (const Gain& g : gains) {
+      const auto& tuner = p.joints[i].*g.member;
+      std::string breakpoints, outputs;
+      for (int k = 0; k < 4; ++k) breakpoints += (k ? ", " : "") + Degrees(tuner.p[k]);
+      for (int k = 0; k < 3; ++k) outputs += (k ? ", " : "") + FormatNumber(tuner.k[k], 5);
+      t.rows.push_back({std::to_string(i + 1), g.name, g.input, breakpoints,
+                        outputs + " " + g.unit});
+      figures.push_back(Figure{RenderPlot(TunerPlot(static_cast<int>(i), g.name, tuner, g.unit),
+                                          gnuplot)});
+    }
+  }
+  s->blocks.push_back(Paragraph{"Fuzzy self-tuning PID (Meza et al., eq. (2) with the tuners of "
+                                "Section V), α = " + FormatNumber(p.alpha) + " 1/s."});
+  s->blocks.push_back(t);
+  s->blocks.insert(s->blocks.end(), figures.begin(), figures.end());
+}
+
+Section ControllerSection(const CertifyRecord& record, const GnuplotOptions& gnuplot) {
+  const auto& spec = record.config.controller;
+  const auto& theorem = record.certificate.theorem;
+  Section s{"Controller and gains", {}};
+  s.blocks.push_back(Paragraph{"Controller " + spec.type + (spec.gravity_compensation
+                                                                 ? ", with gravity compensation ĝ(q)."
+                                                                 : ".")});
+  if (const auto* fuzzy = std::get_if<controllers::FuzzyPidParameters>(&spec.parameters))
+    AddFuzzyTuners(*fuzzy, gnuplot, &s);
+  if (const auto& law = theorem.meza_law) {
+    Table t{{"joint", "k_p range [N·m/rad]", "k_v range [N·m·s/rad]", "k_i range [N·m/(rad·s)]",
+             "ε_i (k_i constant below) [rad·s]"},
+            {}};
+    for (std::size_t i = 0; i < law->gains.size(); ++i) {
+      const auto& g = law->gains[i];
+      t.rows.push_back({std::to_string(i + 1), FormatRange(g.kp.lower, g.kp.upper),
+                        FormatRange(g.kv.lower, g.kv.upper), FormatRange(g.ki.lower, g.ki.upper),
+                        FormatNumber(g.ki_constant_radius)});
+    }
+    s.blocks.push_back(Paragraph{"The gain ranges the theorem uses (Meza Assumption 1), α = " +
+                                 FormatNumber(law->alpha) + " 1/s, gravity the PID holds: " +
+                                 FormatNumber(law->gravity_scale) + " · g(q)."});
+    s.blocks.push_back(t);
+  }
+  if (const auto& law = theorem.pd_law) {
+    Table t{{"joint", "K_p", "K_v", "Λ [1/rad]"}, {}};
+    for (Eigen::Index i = 0; i < law->Kp.size(); ++i)
+      t.rows.push_back({std::to_string(i + 1), FormatNumber(law->Kp[i]), FormatNumber(law->Kv[i]),
+                        i < law->lambda.size() ? FormatNumber(law->lambda[i]) : "-"});
+    s.blocks.push_back(Paragraph{
+        std::string("PD-family gains (K_p in N·m/rad, or N·m for a shaped law; K_v in N·m·s/rad), "
+                    "gravity compensation ") +
+        (law->gravity_compensation ? (law->exact_gravity ? "exact" : "inexact") : "off") + "."});
+    s.blocks.push_back(t);
+  }
+  if (!theorem.meza_law && !theorem.pd_law &&
+      !std::holds_alternative<controllers::FuzzyPidParameters>(spec.parameters))
+    s.blocks.push_back(Paragraph{"No theorem in robocert maps this law's gains: " +
+                                 (theorem.message.empty() ? std::string("-") : theorem.message)});
+  return s;
+}
+
+void AddEnclosure(const std::string& name, const std::string& unit, const analysis::Enclosure& e,
+                  const models::RobotModel<double>& robot, Table* t) {
+  std::string witness = "-";
+  if (e.witness.size() == robot.dof()) {
+    witness.clear();
+    for (int k = 0; k < robot.dof(); ++k)
+      witness += (k ? ", " : "") +
+                 FormatNumber(e.witness[k] * (robot.joints[k].type == models::JointType::kRevolute
+                                                  ? kDeg
+                                                  : 1.0),
+                              4);
+  }
+  const std::string sound = e.extreme == analysis::Extreme::kMaximum ? "upper" : "lower";
+  t->rows.push_back({name, unit, FormatRange(e.lower, e.upper), sound, witness, e.method,
+                     FormatUpper(e.gap, 3) + (e.reached_gap ? "" : " (time limit)")});
+}
+
+Section BoundsSection(const CertifyRecord& record) {
+  Section s{"Joint-space bounds", {}};
+  if (!record.bounds) {
+    s.blocks.push_back(Paragraph{"No bounds: " + record.certificate.reason});
+    return s;
+  }
+  const auto& b = *record.bounds;
+  const auto& robot = record.config.robot;
+  s.blocks.push_back(Paragraph{
+      "Enclosures [lower, upper] of the true extremes over the joint box (printed outward), "
+      "target relative gap " + FormatNumber(b.options.rel_gap) + ", " +
+      (b.from_cache ? "read from the cache" : "computed in " + FormatNumber(b.seconds, 3) + " s") +
+      ". The sound side decides; the witness (deg for revolute joints) attains the other."});
+  Table t{{"bound", "unit", "enclosure", "sound side", "witness q", "method", "gap"}, {}};
+  for (std::size_t i = 0; i < b.gravity_jacobian_row_sum.size(); ++i)
+    AddEnclosure("Σ_j max|∂g_" + std::to_string(i + 1) + "/∂q_j|", "N·m/rad",
+                 b.gravity_jacobian_row_sum[i], robot, &t);
+  AddEnclosure("k_g = max ‖∂g/∂q‖₂", "N·m/rad", b.gravity_lipschitz, robot, &t);
+  for (std::size_t i = 0; i < b.inertia_row_sum.size(); ++i)
+    AddEnclosure("Σ_j max|M_" + std::to_string(i + 1) + "j|", "kg·m²", b.inertia_row_sum[i],
+                 robot, &t);
+  AddEnclosure("min λ_min(M)", "kg·m²", b.inertia_eigen_min, robot, &t);
+  AddEnclosure("max λ_max(M)", "kg·m²", b.inertia_eigen_max, robot, &t);
+  AddEnclosure("k_c (Coriolis)", "kg·m²", b.coriolis_constant, robot, &t);
+  for (std::size_t i = 0; i < b.gravity_abs_max.size(); ++i)
+    AddEnclosure("max|g_" + std::to_string(i + 1) + "|", "N·m", b.gravity_abs_max[i], robot, &t);
+  s.blocks.push_back(t);
+  return s;
+}
+
+Section ObligationsSection(const CertifyRecord& record) {
+  Section s{"Obligations", {}};
+  const auto& obligations = record.certificate.theorem.obligations;
+  if (obligations.empty()) {
+    s.blocks.push_back(Paragraph{"No obligations were evaluated: " + record.certificate.reason});
+    return s;
+  }
+  s.blocks.push_back(Paragraph{
+      "Each obligation is lhs > rhs on the sound side of every enclosure it uses; margin is a "
+      "guaranteed lower bound of lhs − rhs. Rows with decides = no are reported beside the "
+      "deciding ones (another reading, a note)."});
+  Table t{{"equation", "name", "joint", "reading", "lhs", "rhs", "margin", "status", "decides",
+           "condition"},
+          {}};
+  for (const auto& o : obligations)
+    t.rows.push_back({o.equation, o.id, JointLabel(o), o.reading.empty() ? "-" : o.reading,
+                      FormatRange(o.lhs.lower, o.lhs.upper), FormatRange(o.rhs.lower, o.rhs.upper),
+                      FormatLower(o.margin), proofs::ToString(o.status), o.decides ? "yes" : "no",
+                      o.statement + (o.message.empty() ? "" : " — " + o.message)});
+  s.blocks.push_back(t);
+  return s;
+}
+
+Section AlphaSection(const CertifyRecord& record, const GnuplotOptions& gnuplot) {
+  Section s{"α interval", {}};
+  const auto& m = record.certificate.theorem.meza;
+  if (!m) {
+    s.blocks.push_back(Paragraph{"The theorem applied (" + record.certificate.theorem.theorem +
+                                 ") has no α."});
+    return s;
+  }
+  s.blocks.push_back(Paragraph{
+      "Feasible α of (11): sound reading (largest k_i, decides) " +
+      FormatRange(m->alpha_sound.lower, m->alpha_sound.upper) + " 1/s; literal reading (k_il) " +
+      FormatRange(m->alpha_literal.lower, m->alpha_literal.upper) + " 1/s; chosen α = " +
+      FormatNumber(m->alpha) + " 1/s (" + m->alpha_choice + "). The ends are rounded inward."});
+  s.blocks.push_back(Figure{RenderPlot(AlphaPlot(*m), gnuplot)});
+  return s;
+}
+
+Section RegionSection(const CertifyRecord& record) {
+  Section s{"Domain of attraction", {}};
+  const proofs::Certificate& c = record.certificate;
+  if (const auto& m = c.theorem.meza)
+    s.blocks.push_back(Paragraph{"η = " + FormatLower(m->eta) +
+                                 " (every η below it satisfies (14); radius of the ball D in x = "
+                                 "(q̃, q̇, ω)), ε = " + FormatNumber(m->epsilon) + " rad·s."});
+  if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound) {
+    std::string bound;
+    for (Eigen::Index i = 0; i < p->steady_state_error_bound->size(); ++i)
+      bound += (i ? ", " : "") + FormatUpper((*p->steady_state_error_bound)[i] * kDeg, 4);
+    s.blocks.push_back(Paragraph{"Steady-state error bound |q̃_i| ≤ (" + bound + ") deg."});
+  }
+  const auto& r = c.region;
+  if (!r || !r->valid) {
+    s.blocks.push_back(Paragraph{
+        c.theorem.kind == proofs::TheoremKind::kPdFamily
+            ? "The PD-family result is global when its obligations hold: no sublevel set to size."
+            : "No sublevel set: " + (r ? r->message : std::string("the obligations do not hold."))});
+    return s;
+  }
+  s.blocks.push_back(Paragraph{"Level c = " + FormatLower(r->level) +
+                               " of Ω_c = {V ≤ c} (Lyapunov function (8)) inside D; every x "
+                               "with ‖x‖ ≤ " + FormatLower(r->ball_radius) + " lies in Ω_c."});
+  Table t{{"joint", "guaranteed initial error |q̃_i| [deg]", "|q̇_i| [rad/s]", "|ω_i| [rad·s]"},
+          {}};
+  for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i)
+    t.rows.push_back({std::to_string(i + 1), FormatLower(r->q_tilde_axis[i] * kDeg, 4),
+                      i < r->qd_axis.size() ? FormatLower(r->qd_axis[i], 4) : "-",
+                      i < r->omega_axis.size() ? FormatLower(r->omega_axis[i], 4) : "-"});
+  s.blocks.push_back(t);
+  s.blocks.push_back(Paragraph{"All joints at once (the other states zero): |q̃_i| ≤ " +
+                               FormatLower(r->q_tilde_cube * kDeg, 4) + " deg for every i."});
+  return s;
+}
+
+Section SliceSection(const CertifyRecord& record, const ReportOptions& options,
+                     const std::optional<CertifiedSliceView>& slice) {
+  Section s{"Domain-of-attraction slice", {}};
+  const auto& config = record.config;
+  if (config.robot.dof() < 2) {
+    s.blocks.push_back(Paragraph{"The slice needs two joints; " + config.robot.name + " has one."});
+    return s;
+  }
+  analysis::BasinOptions basin_options;
+  basin_options.grid = options.basin_grid;
+  basin_options.range = options.basin_range;
+  basin_options.horizon = options.basin_horizon;
+  basin_options.threads = options.threads;
+  analysis::SimulatorOptions simulation = config.simulation;
+  simulation.saturation = true;
+  analysis::BasinResult basin;
+  try {
+    const auto controller = controllers::MakeController(config.controller, config.robot);
+    basin = analysis::ComputeBasin(config.robot, *controller, config.task.setpoints.front(),
+                                   simulation, basin_options);
+  } catch (const std::exception& e) {
+    s.blocks.push_back(Paragraph{std::string("The basin could not be simulated: ") + e.what()});
+    return s;
+  }
+  std::ostringstream setup;
+  setup << "Empirical basin on the (q̃_1, q̃_2) plane around the first set-point (";
+  for (Eigen::Index k = 0; k < basin.setpoint.size(); ++k)
+    setup << (k ? ", " : "") << Degrees(basin.setpoint[k]);
+  setup << ") deg: a " << basin_options.grid << " × " << basin_options.grid << " grid over ±"
+        << Degrees(basin_options.range) << " deg (cell " << Degrees(basin.cell)
+        << " deg), the other errors and all velocities zero, the controller's initial state, "
+        << "saturation on, horizon " << FormatNumber(basin_options.horizon) << " s; converged "
+        << "when max|q̃| ≤ " << Degrees(basin_options.position_tolerance) << " deg and max|q̇| ≤ "
+        << FormatNumber(basin_options.velocity_tolerance) << " rad/s at the horizon. "
+        << basin.converged_count << " of " << basin.points() << " starts converged; area "
+        << FormatNumber(basin.converged_area * kDeg * kDeg, 4) << " of "
+        << FormatNumber(basin.grid_area * kDeg * kDeg, 4) << " deg².";
+  s.blocks.push_back(Paragraph{setup.str()});
+  std::optional<analysis::CertifiedComparison> comparison;
+  if (slice && slice->inside) {
+    comparison = analysis::CompareWithCertified(basin, slice->inside);
+    std::ostringstream text;
+    text << "Certified slice (" << slice->method << "): " << comparison->inside_count
+         << " grid points inside, certified area on the grid "
+         << FormatNumber(comparison->certified_area * kDeg * kDeg, 4)
+         << " deg², ratio certified/empirical " << FormatNumber(comparison->ratio, 3) << ". ";
+    text << (comparison->certified_not_converged.empty()
+                 ? std::string("Every certified grid point converged.")
+                 : "WARNING: " + std::to_string(comparison->certified_not_converged.size()) +
+                       " certified grid points did not converge in simulation: the certificate "
+                       "claims more than simulation shows (a bug, or tolerances too tight).");
+    s.blocks.push_back(Paragraph{text.str()});
+  } else {
+    s.blocks.push_back(Paragraph{
+        "No certified slice is drawn: " +
+        (slice ? slice->method
+               : std::string("this verdict gives no certified set on the slice")) + "."});
+  }
+  s.blocks.push_back(Figure{RenderPlot(BasinPlot(basin, comparison), options.gnuplot)});
+  if (slice && slice->inside && slice->radius > 0.0)
+    s.blocks.push_back(Figure{RenderPlot(
+        CertifiedSlicePlot(basin, slice->inside, slice->radius, options.zoom_points),
+        options.gnuplot)});
+  return s;
+}
+
+Section SimulationSection(const CertifyRecord& record, const GnuplotOptions& gnuplot) {
+  Section s{"Simulation of the task", {}};
+  const auto& config = record.config;
+  analysis::SimulationTrace trace;
+  analysis::SimulationMetrics metrics;
+  try {
+    const auto controller = controllers::MakeController(config.controller, config.robot);
+    trace = analysis::Simulate(config.robot, *controller, config.task, config.simulation);
+    metrics = analysis::ComputeMetrics(trace, config.task, config.metrics);
+  } catch (const std::exception& e) {
+    s.blocks.push_back(Paragraph{std::string("The task could not be simulated: ") + e.what()});
+    return s;
+  }
+  std::ostringstream setup;
+  setup << "The config's task as `robocert simulate` runs it: " << config.task.steps()
+        << " step(s), " << FormatNumber(config.task.duration) << " s, "
+        << analysis::ToString(config.simulation.integrator) << ", control period "
+        << FormatNumber(config.simulation.control_period) << " s, saturation "
+        << (config.simulation.saturation ? "on" : "off") << "; "
+        << (metrics.converged ? "every joint converged on every step."
+                              : "NOT every joint converged.");
+  s.blocks.push_back(Paragraph{setup.str()});
+  s.blocks.push_back(Figure{RenderPlot(PositionsPlot(trace), gnuplot)});
+  s.blocks.push_back(Figure{RenderPlot(TorquesPlot(trace), gnuplot)});
+  s.blocks.push_back(Figure{RenderPlot(ErrorPlot(trace), gnuplot)});
+  Table t{{"step", "joint", "q_d [deg]", "rise [s]", "settling [s]", "overshoot [%]",
+           "final error [deg]", "IAE [rad·s]", "RMS error [rad]", "max|τ| [N·m]",
+           "time in saturation [s]", "converged"},
+          {}};
+  for (const auto& m : metrics.steps)
+    t.rows.push_back({std::to_string(m.step), std::to_string(m.joint), Degrees(m.setpoint),
+                      OptionalNumber(m.rise_time), OptionalNumber(m.settling_time),
+                      OptionalNumber(m.overshoot), Degrees(m.steady_state_error),
+                      FormatNumber(m.iae, 4), FormatNumber(m.l2, 4),
+                      FormatNumber(m.max_abs_torque, 4), FormatNumber(m.time_in_saturation, 4),
+                      m.converged ? "yes" : "no"});
+  s.blocks.push_back(t);
+  s.blocks.push_back(Paragraph{"RMS error over the run " + FormatNumber(metrics.l2_norm, 4) +
+                               " rad (metric definitions: docs/config.md, Metrics)."});
+  return s;
+}
+
+Section FalsificationSection(const CertifyRecord& record) {
+  Section s{"Falsification", {}};
+  const auto& f = record.certificate.falsification;
+  if (!f || !f->ran) {
+    s.blocks.push_back(Paragraph{"Not run (it runs once the obligations hold)."});
+    return s;
+  }
+  s.blocks.push_back(Paragraph{std::to_string(f->converged) + " of " + std::to_string(f->samples) +
+                               " sampled starts converged with V non-increasing; V̇ evaluated at " +
+                               std::to_string(f->vdot_samples) + " states, max V̇/(‖q̃‖² + ‖q̇‖²) = " +
+                               FormatNumber(f->vdot_max_normalized, 4) + " 1/s. Method: " +
+                               f->method + "."});
+  if (const auto& ce = f->counterexample) {
+    std::string state;
+    for (Eigen::Index k = 0; k < ce->state.size(); ++k)
+      state += (k ? ", " : "") + FormatNumber(ce->state[k], 6);
+    s.blocks.push_back(Paragraph{"Counterexample (" + ce->kind + ", step " +
+                                 std::to_string(ce->step) + "): x(0) = (" + state +
+                                 ") [rad, rad/s, rad·s], value " + FormatNumber(ce->value) + ". " +
+                                 ce->message});
+  } else {
+    s.blocks.push_back(Paragraph{"No counterexample."});
+  }
+  return s;
+}
+
+Section ReproducibilitySection(const CertifyRecord& record) {
+  const Provenance& p = record.provenance;
+  return {"Reproducibility",
+          {BulletList{{"robocert " + p.robocert_version + ", git commit " + p.git_commit,
+                       "config " + p.config + ", config hash " + p.config_hash + " (FNV-1a 64)",
+                       "command line: " + p.command_line, "date (UTC): " + p.date,
+                       "certify run time: " + FormatNumber(record.seconds, 3) + " s"}}}};
+}
+
+}  // namespace
+
+std::string Validate(const ReportOptions& o) {
+  std::ostringstream m;
+  if (o.basin_grid < 3 || o.basin_grid > 401)
+    m << "--report-grid = " << o.basin_grid << ": must be in 3..401";
+  else if (!(o.basin_range > 0.0) || !std::isfinite(o.basin_range))
+    m << "--report-range-deg = " << o.basin_range * kDeg << ": must be a finite angle > 0";
+  else if (!(o.basin_horizon > 0.0) || !std::isfinite(o.basin_horizon))
+    m << "--report-horizon = " << o.basin_horizon << ": must be a finite time > 0 s";
+  else if (o.zoom_points < 3)
+    m << "zoom_points = " << o.zoom_points << ": must be >= 3";
+  else if (o.threads < 0)
+    m << "--threads = " << o.threads << ": must be >= 0";
+  return m.str();
+}
+
+Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options,
+                            const std::optional<CertifiedSliceView>& slice) {
+  Document d;
+  d.title = "robocert certify " + record.provenance.config + ": " +
+            proofs::ToString(record.certificate.verdict);
+  d.headline = Headline(record);
+  d.sections = {VerdictSection(record),
+                RobotSection(record),
+                ControllerSection(record, options.gnuplot),
+                BoundsSection(record),
+                ObligationsSection(record),
+                AlphaSection(record, options.gnuplot),
+                RegionSection(record),
+                SliceSection(record, options, slice),
+                SimulationSection(record, options.gnuplot),
+                FalsificationSection(record),
+                ReproducibilitySection(record)};
+  return d;
+}
+
+}  // namespace robocert::reports

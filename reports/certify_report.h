@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The report of a certify run that a person reads (issue 6): the verdict and why, the robot,
+/// the gains, the bounds, the obligations, α, the domain of attraction and its slice beside the
+/// empirical basin, a simulation of the config's task, the falsification and how to reproduce
+/// it, as a Document (reports/document.h) rendered to HTML and Markdown.
+
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "analysis/basin.h"
+#include "reports/document.h"
+#include "reports/gnuplot.h"
+#include "reports/record.h"
+
+namespace robocert::reports {
+
+/// The certified sublevel set's slice through the basin's plane, as the report draws it.
+struct CertifiedSliceView {
+  analysis::SlicePredicate inside;  ///< true only where membership is proven
+  double radius{0.0};  ///< half-width of the zoomed panel, e.g. a bound of the set [rad]
+  std::string method;  ///< how `inside` decides, for the reader
+};
+
+struct ReportOptions {
+  GnuplotOptions gnuplot;
+  /// The report's basin: a coarse grid, since certify must stay fast (`robocert basin` draws
+  /// fine ones). Points per axis (odd puts q̃ = 0 on the grid).
+  int basin_grid{21};
+  double basin_range{std::numbers::pi};  ///< q̃_1, q̃_2 ∈ [−R, R] [rad]
+  double basin_horizon{4.0};             ///< simulated time per start [s]
+  int threads{0};                        ///< basin worker threads; 0: all cores
+  int zoom_points{41};  ///< samples per axis of the zoomed certified slice
+};
+
+/// Empty when valid; else "--report-FIELD = VALUE: RULE".
+std::string Validate(const ReportOptions& options);
+
+/// Builds the report: simulates the config's task and the basin slice (q̃_1, q̃_2) around the
+/// first set-point (robots with ≥ 2 joints), draws every plot with gnuplot, and lays out the
+/// sections. A failing plot or simulation becomes a sentence in the report, not an error.
+/// `slice` is the certified slice when one is known (it is drawn beside the basin).
+Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options,
+                            const std::optional<CertifiedSliceView>& slice);
+
+}  // namespace robocert::reports

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// A report on disk: DIR/report.html, DIR/report.md, DIR/record.json and each drawn plot as
+/// DIR/NAME.svg.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/document.h"
+
+namespace robocert::reports {
+
+/// Creates `dir` when needed and checks that a file can be written in it, so a run fails before
+/// it does any work. @throws InputError naming `option` and the reason otherwise.
+void PrepareReportDirectory(const std::string& dir, const std::string& option = "--report");
+
+/// Creates `dir` when needed and writes the files. Plots that are absent are not written (the
+/// report says so). @throws InputError naming `option` (e.g. "--report") and the reason when
+/// the directory cannot be created or a file cannot be written.
+void WriteReportDirectory(const std::string& dir, const Document& document,
+                          const nlohmann::json& record, const std::string& option = "--report");
+
+}  // namespace robocert::reports

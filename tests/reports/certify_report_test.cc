@@ -1,0 +1,153 @@
+// `robocert certify CONFIG --report DIR` (issue 6): the Meza example's report has every section
+// in the issue's order, its HTML parses as XML (it is written as XHTML), every SVG is valid XML,
+// the Markdown opens with the verdict, and the failure paths (no gnuplot, unwritable DIR).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/reports/report_support.h"
+
+namespace robocert {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::ReadFile;
+
+// The section titles in the order issue 6 lists the content.
+const std::vector<std::string> kSections = {
+    "Verdict",         "Robot",        "Controller and gains",
+    "Joint-space bounds", "Obligations", "α interval",
+    "Domain of attraction", "Domain-of-attraction slice", "Simulation of the task",
+    "Falsification",   "Reproducibility"};
+
+// The plots of the Meza example: 3 tuners × 2 joints, α, the basin, the simulation's three.
+const std::set<std::string> kPlots = {
+    "tuner-joint1-kp.svg", "tuner-joint1-kv.svg", "tuner-joint1-ki.svg", "tuner-joint2-kp.svg",
+    "tuner-joint2-kv.svg", "tuner-joint2-ki.svg", "alpha.svg",           "basin.svg",
+    "sim-positions.svg",   "sim-torques.svg",     "sim-error.svg"};
+
+std::set<std::string> SvgFiles(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".svg") names.insert(entry.path().filename().string());
+  return names;
+}
+
+// Each title appears (as a heading) after the previous one.
+void ExpectSectionsInOrder(const std::string& text, const std::string& open,
+                           const std::string& close) {
+  std::size_t at = 0;
+  for (const std::string& title : kSections) {
+    const std::size_t found = text.find(open + title + close, at);
+    ASSERT_NE(found, std::string::npos) << "section '" << title << "' missing or out of order";
+    at = found;
+  }
+}
+
+TEST(CertifyReport, MezaReportHasEverySectionParsesAndOpensWithTheVerdict) {
+  const auto dir = testing::ScratchDirectory("certify_report");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report);
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+
+  const std::string html = ReadFile(report / "report.html");
+  const std::string md = ReadFile(report / "report.md");
+  ExpectSectionsInOrder(html, "<h2>", "</h2>");
+  ExpectSectionsInOrder(md, "## ", "\n");
+
+  // Markdown: the verdict with the deciding obligation on the first line.
+  const std::string first_line = md.substr(0, md.find('\n'));
+  EXPECT_THAT(first_line, StartsWith("# CERTIFIED"));
+  EXPECT_THAT(first_line, HasSubstr("margin"));
+
+  // The content the issue asks for, by the words a reader looks for.
+  for (const std::string& phrase :
+       {"cicese-2dof", "model hash", "fuzzy-pid", "k_c (Coriolis)", "(11)", "sound", "literal",
+        "chosen α = 2", "η = ", "Level c = ", "guaranteed initial error", "11 × 11 grid",
+        "horizon 2 s", "max|τ| [N·m]", "sampled starts converged", "No counterexample",
+        "git commit", "config hash", "command line: robocert certify", "date (UTC): "}) {
+    EXPECT_NE(html.find(phrase), std::string::npos) << "report.html lacks: " << phrase;
+  }
+
+  // Well-formed: the page as XML (XHTML), every SVG alone.
+  const auto page = testing::Xmllint("", report / "report.html");
+  ASSERT_NE(page.exit_code, 127) << "xmllint is missing: install Debian's libxml2-utils";
+  EXPECT_EQ(page.exit_code, 0) << page.out;
+  EXPECT_EQ(SvgFiles(report), kPlots);
+  for (const std::string& svg : SvgFiles(report)) {
+    const auto lint = testing::Xmllint("", report / svg);
+    EXPECT_EQ(lint.exit_code, 0) << svg << ": " << lint.out;
+  }
+  // Self-contained: every plot inline, no script, nothing fetched.
+  std::size_t inline_svgs = 0;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+    ++inline_svgs;
+  EXPECT_EQ(inline_svgs, kPlots.size());
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+
+  // The record beside it is the --json record.
+  const auto record = nlohmann::json::parse(ReadFile(report / "record.json"));
+  EXPECT_EQ(record["verdict"], "certified");
+  EXPECT_EQ(record["alpha"]["chosen"].get<double>(), 2.0);
+  EXPECT_FALSE(record["config_hash"].get<std::string>().empty());
+  EXPECT_THAT(record["command_line"].get<std::string>(), HasSubstr("--report"));
+}
+
+TEST(CertifyReport, WithoutGnuplotTheReportStillRendersAndSaysWhichPlotsAreAbsent) {
+  const auto dir = testing::ScratchDirectory("certify_report_nognuplot");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report,
+                                              3, "--gnuplot /nonexistent/gnuplot");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const std::string html = ReadFile(report / "report.html");
+  const std::string md = ReadFile(report / "report.md");
+  for (const std::string& plot : kPlots) {
+    EXPECT_NE(html.find("Plot absent (" + plot + ")"), std::string::npos) << plot;
+    EXPECT_NE(md.find("Plot absent (" + plot + ")"), std::string::npos) << plot;
+  }
+  EXPECT_NE(html.find("gnuplot not found"), std::string::npos);
+  EXPECT_TRUE(SvgFiles(report).empty());
+  EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
+  ExpectSectionsInOrder(md, "## ", "\n");
+}
+
+TEST(CertifyReport, GnuplotThatFailsIsReportedWithItsExitCode) {
+  const auto dir = testing::ScratchDirectory("certify_report_badgnuplot");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report,
+                                              3, "--gnuplot /bin/false");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_THAT(ReadFile(report / "report.md"), HasSubstr("failed with exit code 1"));
+}
+
+TEST(CertifyReport, UnwritableDirectoryExitsTwoWithTheReason) {
+  const auto dir = testing::ScratchDirectory("certify_report_unwritable");
+  const auto file = dir / "a-file";
+  std::ofstream(file) << "not a directory\n";
+  // A directory inside a regular file can never be created, even by root.
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), file / "report");
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("--report"));
+  EXPECT_THAT(run.err, HasSubstr("a writable directory"));
+  EXPECT_THAT(run.err, HasSubstr((file / "report").string()));
+}
+
+TEST(CertifyReport, BadReportGridExitsTwoNamingTheOption) {
+  const auto dir = testing::ScratchDirectory("certify_report_badgrid");
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), dir / "report", 2);
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("--report-grid"));
+}
+
+}  // namespace
+}  // namespace robocert
