@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "analysis/started_controller.h"
 #include "analysis/task.h"
 
 namespace robocert::analysis {
@@ -91,7 +92,11 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
     q0[options.joint_j] -= result.axis[b];
     const Task task = SetpointTask(q_d, options.horizon, q0);
     try {
-      const SimulationTrace trace = Simulate(robot, controller, task, end_state_only);
+      const SimulationTrace trace =
+          options.controller_state
+              ? Simulate(robot, StartedController(controller, options.controller_state(q_d - q0)),
+                         task, end_state_only)
+              : Simulate(robot, controller, task, end_state_only);
       const int last = trace.samples() - 1;
       const double e = (q_d - trace.q.col(last)).cwiseAbs().maxCoeff();
       const double v = trace.qd.col(last).cwiseAbs().maxCoeff();

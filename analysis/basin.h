@@ -35,6 +35,10 @@ struct BasinOptions {
   double position_tolerance{2.0 * std::numbers::pi / 180.0};
   double velocity_tolerance{0.05};     ///< final-velocity band [rad/s] (2.9°/s)
   int threads{0};                      ///< worker threads; 0: TBB's default (all cores)
+  /// The controller's state z(0) for a start at q̃(0) (size n, q̇(0) = 0), when a certificate
+  /// speaks of another start than the law's own (proofs/certified_slice.h); empty: the law's
+  /// InitialState() (zero integrals), as a real start.
+  std::function<Eigen::VectorXd(const Eigen::VectorXd& q_tilde0)> controller_state;
 };
 
 /// Empty when valid for a robot with n joints; else "FIELD = VALUE: RULE" with the CLI's
@@ -63,8 +67,8 @@ struct BasinResult {
   int Index(int a, int b) const { return a + options.grid * b; }
 };
 
-/// Simulates every grid point from q(0) = q_d − q̃ (q̃ zero off the slice), q̇(0) = 0, holding q_d
-/// for options.horizon with `simulation` (its saturation flag as given: the CLI turns it on).
+/// Simulates every grid point from q(0) = q_d − q̃ (q̃ zero off the slice), q̇(0) = 0 and the
+/// controller state of options.controller_state, holding q_d for options.horizon with `simulation` (its saturation flag as given: the CLI turns it on).
 /// Runs in parallel with TBB; the result does not depend on the number of threads (each point is
 /// an independent, deterministic simulation stored by its index).
 /// @throws std::invalid_argument on invalid options, a q_d of the wrong size, or a controller

@@ -1,22 +1,28 @@
 /// `robocert basin CONFIG --slice I,J [--grid N] [--range-deg R] [--horizon S]
-/// [--tolerance-deg D] [--threads T] [--integrator dopri5|rk4] [--no-saturation] [--json]`: the empirical basin of attraction of a config's controller on the
-/// (q̃_I, q̃_J) slice around its first set-point (analysis/basin.h, docs/config.md "Basin").
-/// Exit 0 when the grid was simulated, 2 on bad input.
+/// [--tolerance-deg D] [--threads T] [--integrator dopri5|rk4] [--no-saturation]
+/// [--start controller|omega-zero] [--no-certified] [--no-cache] [--json]`: the empirical basin
+/// of attraction of a config's controller on the (q̃_I, q̃_J) slice around its first set-point
+/// (analysis/basin.h), beside the certified region's slice (proofs/certified_slice.h) and their
+/// ratio (docs/config.md "Basin"). Exit 0 when the grid was simulated, 2 on bad input.
 
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/basin.h"
+#include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
 #include "models/version.h"
+#include "proofs/certificate.h"
+#include "proofs/certified_slice.h"
 
 namespace robocert::cli {
 namespace {
@@ -53,15 +59,72 @@ nlohmann::json RegionJson(const std::vector<analysis::RegionPolygon>& region) {
   return pieces;
 }
 
+// The certificate for the slice: bounds through the cache (certify's options), the certify
+// pipeline, and its slice for runs started as `start`. Empty when the bounds cannot be computed
+// (then `why` says so).
+std::optional<proofs::CertifiedSlice> CertifiedSliceFor(const analysis::Config& config,
+                                                         const analysis::BasinOptions& basin,
+                                                         proofs::SliceStart start,
+                                                         bool saturation, bool use_cache,
+                                                         std::string* verdict, std::string* why) {
+  analysis::BoundsOptions bounds_options;
+  bounds_options.rel_gap = config.certify.rel_gap;
+  bounds_options.time_limit = config.certify.time_limit;
+  analysis::CacheOptions cache;
+  cache.read = cache.write = use_cache;
+  std::optional<analysis::JointSpaceBounds> bounds;
+  try {
+    bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
+                                              bounds_options, cache);
+  } catch (const std::exception& e) {
+    *why = std::string("the joint-space bounds could not be computed: ") + e.what();
+    return std::nullopt;
+  }
+  const proofs::Certificate certificate = proofs::Certify(config, *bounds);
+  *verdict = proofs::ToString(certificate.verdict);
+  return proofs::MakeCertifiedSlice(certificate, config, *bounds, basin.joint_i, basin.joint_j,
+                                    0, start, saturation);
+}
+
+nlohmann::json CertifiedJson(const proofs::CertifiedSlice& slice,
+                             const analysis::CertifiedComparison& c,
+                             const analysis::BasinResult& basin, const std::string& verdict) {
+  nlohmann::json not_converged = nlohmann::json::array();
+  for (const int index : c.certified_not_converged) {
+    const int grid = basin.options.grid;
+    not_converged.push_back({basin.axis[index % grid], basin.axis[index / grid]});
+  }
+  return {{"verdict", verdict},
+          {"start", proofs::ToString(slice.start)},
+          {"global", slice.global},
+          {"empty", slice.empty},
+          {"radius", std::isfinite(slice.radius) ? nlohmann::json(slice.radius)
+                                                 : nlohmann::json(nullptr)},
+          {"method", slice.method},
+          {"reason", slice.reason},
+          {"inside_count", c.inside_count},
+          {"certified_area", c.certified_area},
+          {"ratio", c.ratio},
+          {"region", RegionJson(c.region)},
+          {"certified_not_converged", not_converged},
+          {"certified_not_converged_count", c.certified_not_converged.size()}};
+}
+
 // One character per grid point ('#' converged, '.' not, 'x' simulation failed), rows from the
 // top (q̃_J largest), at most 61 columns: larger grids are sampled at every k-th point.
-void PrintMap(const analysis::BasinResult& basin, std::ostream& out) {
+// With a certified slice, certified points are 'C' (converged) or '!' (did not converge).
+void PrintMap(const analysis::BasinResult& basin, const analysis::CertifiedComparison* certified,
+              std::ostream& out) {
   const int grid = basin.options.grid;
   const int stride = (grid + 60) / 61;
   for (int b = grid - 1; b >= 0; b -= stride) {
     out << "  ";
     for (int a = 0; a < grid; a += stride) {
       const int index = basin.Index(a, b);
+      if (certified && certified->inside[index]) {
+        out << (basin.converged[index] ? 'C' : '!');
+        continue;
+      }
       out << (basin.failed[index] ? 'x' : basin.converged[index] ? '#' : '.');
     }
     out << "\n";
@@ -81,6 +144,9 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     int threads{0};
     std::string integrator;
     bool no_saturation{false};
+    std::string start{"controller"};
+    bool no_certified{false};
+    bool no_cache{false};
     bool json{false};
   };
   auto options = std::make_shared<Options>();
@@ -107,6 +173,16 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"dopri5", "rk4"}));
   command->add_flag("--no-saturation", options->no_saturation,
                     "simulate without actuator saturation (default: saturation on)");
+  command->add_option("--start", options->start,
+                      "controller state at t = 0: the law's own (zero integral) or, for Meza's "
+                      "PID, the paper's omega = 0 (integral preloaded; the certified slice's "
+                      "coordinates)")
+      ->check(CLI::IsMember({"controller", "omega-zero"}))
+      ->capture_default_str();
+  command->add_flag("--no-certified", options->no_certified,
+                    "skip the certificate (bounds and certify) and its slice");
+  command->add_flag("--no-cache", options->no_cache,
+                    "compute the certificate's bounds even when a cached result exists");
   command->add_flag("--json", options->json, "print the result as JSON (SI units)");
   command->callback([options, exit_code] {
     // Arguments first, so that bad ones are reported without loading anything heavy.
@@ -152,12 +228,35 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       if (simulation.control_period > 0.0) simulation.rk4_step = simulation.control_period;
     }
     const Eigen::VectorXd& q_d = config.task.setpoints.front();
+    const proofs::SliceStart slice_start = options->start == "omega-zero"
+                                               ? proofs::SliceStart::kOmegaZero
+                                               : proofs::SliceStart::kControllerInitialState;
 
+    const auto certify_start = std::chrono::steady_clock::now();
+    std::optional<proofs::CertifiedSlice> slice;
+    std::string verdict, no_slice_reason = "--no-certified";
+    if (!options->no_certified) {
+      slice = CertifiedSliceFor(config, basin_options, slice_start, simulation.saturation,
+                                !options->no_cache, &verdict, &no_slice_reason);
+    }
+    // The runs start where the certificate speaks: with omega-zero the integral is preloaded.
+    if (slice_start == proofs::SliceStart::kOmegaZero) {
+      if (!slice || !slice->controller_state) {
+        throw InputError("--start", "", "controller for this config: omega-zero needs a "
+                         "certified Meza-type PID (" +
+                         (slice ? slice->reason : no_slice_reason) + ")", options->start);
+      }
+      basin_options.controller_state = slice->controller_state;
+    }
     const auto start = std::chrono::steady_clock::now();
+    const double certify_seconds =
+        std::chrono::duration<double>(start - certify_start).count();
     const analysis::BasinResult basin =
         analysis::ComputeBasin(config.robot, *controller, q_d, simulation, basin_options);
+    std::optional<analysis::CertifiedComparison> comparison;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (slice) comparison = analysis::CompareWithCertified(basin, slice->inside);
     int failed = 0;
     for (char f : basin.failed) failed += f;
 
@@ -198,6 +297,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
           {"position_tolerance", basin.options.position_tolerance},
           {"velocity_tolerance", basin.options.velocity_tolerance},
           {"saturation", simulation.saturation},
+          {"start", options->start},
           {"integrator", analysis::ToString(simulation.integrator)},
           {"control_period", simulation.control_period},
           {"points", basin.points()},
@@ -211,8 +311,12 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
           {"map_legend", "rows from q~_J = -range up, characters from q~_I = -range right; "
                          "# converged, . not converged, x simulation failed"},
           {"final_error", final_error},
-          {"certified", nullptr},
+          {"certified", slice ? CertifiedJson(*slice, *comparison, basin, verdict)
+                              : nlohmann::json(nullptr)},
+          {"certified_absent_reason", slice ? nlohmann::json(nullptr)
+                                            : nlohmann::json(no_slice_reason)},
           {"wall_seconds", seconds},
+          {"certify_seconds", certify_seconds},
           {"seconds_per_trajectory", seconds / basin.points()}};
       std::cout << record.dump(2) << "\n";
     } else {
@@ -242,11 +346,34 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
         std::cout << " [" << piece.outer.cols() << " vertices, " << piece.holes.size()
                   << " hole(s)]";
       }
-      std::cout << "\nmap (# converged, . not, x failed; q~" << joint_i + 1 << " to the right, q~"
-                << joint_j + 1 << " up):\n";
-      PrintMap(basin, std::cout);
+      std::cout << "\n";
+      if (slice) {
+        std::cout << "certificate: " << verdict << "; certified slice ("
+                  << (slice->empty ? "empty" : slice->global ? "the whole plane" : "bounded")
+                  << ", start " << options->start << "): " << slice->method << "\n  "
+                  << slice->reason << "\n";
+        std::cout << "certified area " << comparison->certified_area << " rad^2 ("
+                  << comparison->certified_area * kDeg * kDeg << " deg^2), "
+                  << comparison->inside_count << " points";
+        if (std::isfinite(slice->radius) && !slice->empty)
+          std::cout << ", within " << slice->radius * kDeg << " deg of the set-point";
+        std::cout << "; certified / empirical = " << comparison->ratio << "\n";
+        std::cout << "certified but not converged: " << comparison->certified_not_converged.size()
+                  << (comparison->certified_not_converged.empty()
+                          ? ""
+                          : " (the certificate claims more than the simulation shows)")
+                  << "\n";
+      } else {
+        std::cout << "certified slice: none (" << no_slice_reason << ")\n";
+      }
+      std::cout << "map (# converged, . not, x failed" << (slice ? ", C certified, ! certified "
+                                                                  "but not converged"
+                                                             : "")
+                << "; q~" << joint_i + 1 << " to the right, q~" << joint_j + 1 << " up):\n";
+      PrintMap(basin, comparison ? &*comparison : nullptr, std::cout);
       std::cout << "time " << seconds << " s, " << 1e3 * seconds / basin.points()
-                << " ms per trajectory\n";
+                << " ms per trajectory" << (slice ? "; certificate " : "")
+                << (slice ? std::to_string(certify_seconds) + " s" : "") << "\n";
     }
     *exit_code = kOk;
   });

@@ -8,33 +8,12 @@
 
 #include "analysis/low_discrepancy.h"
 #include "analysis/simulator.h"
+#include "analysis/started_controller.h"
 #include "analysis/task.h"
 #include "models/inertia.h"
 
 namespace robocert::proofs {
 namespace {
-
-// A controller started from a chosen internal state z(0) (the simulator starts every law at
-// InitialState()); everything else is the wrapped law's.
-class StartedController final : public controllers::Controller {
- public:
-  StartedController(const controllers::Controller& inner, Eigen::VectorXd z0)
-      : inner_(inner), z0_(std::move(z0)) {}
-  std::string Name() const override { return inner_.Name(); }
-  int dof() const override { return inner_.dof(); }
-  int state_size() const override { return inner_.state_size(); }
-  Eigen::VectorXd InitialState() const override { return z0_; }
-  Eigen::VectorXd Torque(const controllers::ControllerInput& in) const override {
-    return inner_.Torque(in);
-  }
-  Eigen::VectorXd StateDerivative(const controllers::ControllerInput& in) const override {
-    return inner_.StateDerivative(in);
-  }
-
- private:
-  const controllers::Controller& inner_;
-  Eigen::VectorXd z0_;
-};
 
 // The ideal loop of the theorems: continuous time, exact velocities, no saturation, no
 // friction, the plant equal to the robot.
@@ -79,7 +58,7 @@ std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& 
   } else {
     z0 = integral0;
   }
-  const StartedController started(controller, z0);
+  const analysis::StartedController started(controller, z0);
   analysis::Task task = analysis::SetpointTask(q_d, options.horizon, q_d - q_tilde0);
   task.qd0 = x0.segment(n, n);
   const analysis::SimulationTrace trace =

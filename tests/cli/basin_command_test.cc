@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,10 +22,84 @@ TEST(BasinCommand, SmallGridAsJson) {
   EXPECT_EQ(j["slice"], nlohmann::json({1, 2}));
   EXPECT_EQ(j["saturation"], true);
   EXPECT_EQ(j["map"].size(), 5u);
-  EXPECT_TRUE(j["certified"].is_null());
+  // PD + g under saturation: certified on the sublevel set that never saturates (bounded).
+  ASSERT_TRUE(j["certified"].is_object());
+  EXPECT_EQ(j["certified"]["verdict"], "certified");
+  EXPECT_FALSE(j["certified"]["global"].get<bool>());
+  EXPECT_EQ(j["certified"]["certified_not_converged_count"], 0);
   double area = 0.0;
   for (const auto& piece : j["region"]) area += piece["area"].get<double>();
   EXPECT_NEAR(area, j["converged_area"].get<double>(), 1e-12);
+}
+
+// Issue 6: a certificate that claims more than simulation shows is a bug. The Meza example's
+// certified slice (radii 0.025° and 0.070° at ω(0) = 0, so the basin starts there too) on a
+// grid of ±0.1° with 0.02° cells, 12 s of the config's sampled loop under saturation, and a
+// band of 0.01°: every certified point converges, and the certified set is a strict part of
+// the empirical one.
+TEST(BasinCommand, MezaCertifiedSliceLiesInsideTheEmpiricalRegion) {
+  const auto r = RunCli("basin examples/meza-fuzzy-pid.yaml --start omega-zero --grid 11 "
+                        "--range-deg 0.1 --horizon 12 --tolerance-deg 0.01 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& c = j["certified"];
+  ASSERT_TRUE(c.is_object());
+  EXPECT_EQ(c["verdict"], "certified");
+  EXPECT_EQ(c["start"], "omega-zero");
+  EXPECT_FALSE(c["empty"].get<bool>());
+  EXPECT_NEAR(c["radius"].get<double>(), 0.0696 * M_PI / 180, 0.0005 * M_PI / 180);
+  EXPECT_GE(c["inside_count"].get<int>(), 9);  // the slice is resolved by the grid
+  EXPECT_EQ(c["certified_not_converged_count"], 0) << c["certified_not_converged"].dump();
+  EXPECT_GT(j["converged_area"].get<double>(), c["certified_area"].get<double>());
+  EXPECT_NEAR(c["ratio"].get<double>(),
+              c["certified_area"].get<double>() / j["converged_area"].get<double>(), 1e-12);
+  double area = 0.0;
+  for (const auto& piece : c["region"]) area += piece["area"].get<double>();
+  EXPECT_NEAR(area, c["certified_area"].get<double>(), 1e-15);
+}
+
+// The zero-integral start of the same example: ω(0) = q̃(0) − s lies far outside Ω_c, so the
+// certified slice is empty and says how to get one.
+TEST(BasinCommand, MezaZeroIntegralStartHasAnEmptyCertifiedSlice) {
+  const auto r = RunCli("basin examples/meza-fuzzy-pid.yaml --grid 3 --range-deg 1 --horizon 0.5 "
+                        "--json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto c = nlohmann::json::parse(r.out)["certified"];
+  EXPECT_TRUE(c["empty"].get<bool>());
+  EXPECT_EQ(c["inside_count"], 0);
+  EXPECT_THAT(c["reason"].get<std::string>(), HasSubstr("omega-zero"));
+}
+
+// PD + g without saturation is globally asymptotically stable: the basin covers the grid and
+// the certificate covers every point of it (ratio 1).
+TEST(BasinCommand, PdGravityWithoutSaturationIsCertifiedEverywhere) {
+  const auto r = RunCli("basin examples/pd-gravity.yaml --grid 7 --range-deg 180 --horizon 4 "
+                        "--no-saturation --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["covers_grid"].get<bool>());
+  const auto& c = j["certified"];
+  EXPECT_TRUE(c["global"].get<bool>());
+  EXPECT_TRUE(c["radius"].is_null());
+  EXPECT_EQ(c["inside_count"], 49);
+  EXPECT_DOUBLE_EQ(c["ratio"].get<double>(), 1.0);
+  EXPECT_EQ(c["certified_not_converged_count"], 0);
+}
+
+TEST(BasinCommand, OmegaZeroStartNeedsAMezaTypeLaw) {
+  const auto r = RunCli("basin examples/pd-gravity.yaml --grid 3 --start omega-zero");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--start"));
+  EXPECT_THAT(r.err, HasSubstr("Meza"));
+}
+
+TEST(BasinCommand, NoCertifiedSkipsTheCertificate) {
+  const auto r = RunCli("basin examples/pd-gravity.yaml --grid 3 --range-deg 30 --horizon 1 "
+                        "--no-certified --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["certified"].is_null());
+  EXPECT_EQ(j["certified_absent_reason"], "--no-certified");
 }
 
 TEST(BasinCommand, HumanOutputHasTheMapAndTheArea) {
@@ -31,6 +107,8 @@ TEST(BasinCommand, HumanOutputHasTheMapAndTheArea) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("converged area"));
   EXPECT_THAT(r.out, HasSubstr("map ("));
+  EXPECT_THAT(r.out, HasSubstr("certified area"));
+  EXPECT_THAT(r.out, HasSubstr("certified / empirical"));
 }
 
 TEST(BasinCommand, BadArgumentsExit2WithTheReason) {

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// A controller started from a chosen internal state z(0). The simulator starts every law at its
+/// InitialState() (zero integrals); a certificate may speak of other starts (Meza's ω(0) = 0 has
+/// the integral preloaded), and the runs that check it must start where it speaks.
+
+#include <Eigen/Core>
+
+#include "controllers/controller.h"
+
+namespace robocert::analysis {
+
+/// `inner` with InitialState() = z0; torque and state derivative are the inner law's.
+/// Holds `inner` by reference: it must outlive this object.
+class StartedController final : public controllers::Controller {
+ public:
+  /// @throws std::invalid_argument when z0 does not have inner.state_size() entries.
+  StartedController(const controllers::Controller& inner, Eigen::VectorXd z0);
+  std::string Name() const override { return inner_.Name(); }
+  int dof() const override { return inner_.dof(); }
+  int state_size() const override { return inner_.state_size(); }
+  Eigen::VectorXd InitialState() const override { return z0_; }
+  Eigen::VectorXd Torque(const controllers::ControllerInput& in) const override {
+    return inner_.Torque(in);
+  }
+  Eigen::VectorXd StateDerivative(const controllers::ControllerInput& in) const override {
+    return inner_.StateDerivative(in);
+  }
+
+ private:
+  const controllers::Controller& inner_;
+  Eigen::VectorXd z0_;
+};
+
+}  // namespace robocert::analysis

@@ -1,0 +1,302 @@
+#include "proofs/certified_slice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "models/scalars.h"
+
+namespace robocert::proofs {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Rounding helpers; call inside UpwardRounding. IEEE sqrt is correctly rounded, so under
+// upward rounding it is an upper bound, and the next double below it a lower bound.
+double SqrtUp(double x) { return std::sqrt(std::max(0.0, x)); }
+double SqrtDown(double x) {
+  const double up = SqrtUp(x);
+  return up > 0.0 ? std::nextafter(up, 0.0) : 0.0;
+}
+double Down(const Interval& x) { return x.lower(); }
+double Up(const Interval& x) { return x.upper(); }
+
+CertifiedSlice Empty(CertifiedSlice slice, std::string reason) {
+  slice.empty = true;
+  slice.global = false;
+  slice.radius = 0.0;
+  slice.reason = std::move(reason);
+  slice.inside = [](double, double) { return false; };
+  return slice;
+}
+
+std::string Text(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+// The start z(0) of a Meza-type law for ω(0) = ω0: ∫q̃(0) = (ω0 + s − q̃(0))/α, and for the
+// fuzzy law (state (∫q̃, ω)) its own ω(0) = ω0, so that its k_i tuner reads the paper's ω.
+std::function<Eigen::VectorXd(const Eigen::VectorXd&)> MezaStartState(int state_size, int n,
+                                                                      double alpha,
+                                                                      const Eigen::VectorXd& s) {
+  return [state_size, n, alpha, s](const Eigen::VectorXd& q_tilde0) {
+    Eigen::VectorXd z(state_size);
+    z.head(n) = (s - q_tilde0) / alpha;
+    if (state_size == 2 * n) z.tail(n).setZero();
+    return z;
+  };
+}
+
+// Upper bound of max_k |τ_k| − τ_max,k over Ω_c, per joint: on the component of {V ≤ c} that
+// holds the origin W ≤ V ≤ c, so every coordinate of x is at most ρ = √(2c/λ) in magnitude
+// (λ = λ_min of W's matrix); with ∫q̃ = (ω + s − q̃)/α,
+//   |τ_k| ≤ (k_pu + k_vu) ρ + k_iu (2ρ + |s_k|)/α + |1 − gravity_scale| max_q |g_k(q)|,
+// the last term the controller's own compensation ĝ = (1 − gravity_scale) g. s is a double
+// evaluation of α g_r(q_d)/k_iu: a relative 1e-12 and an absolute 1e-9 N·m cover its rounding.
+// Returns the first joint whose bound is not below its limit, or −1.
+int MezaSaturatingJoint(const MezaLaw& law, const MezaRegion& region, const Eigen::VectorXd& s,
+                        const analysis::JointSpaceBounds& bounds,
+                        const models::RobotModel<double>& robot, double* torque_bound) {
+  UpwardRounding upward;
+  const double rho = SqrtUp(Up(Interval(2.0) * Interval(region.level) /
+                               Interval(region.lower_form_lambda_min)));
+  for (int k = 0; k < static_cast<int>(law.gains.size()); ++k) {
+    const MezaJointGains& g = law.gains[k];
+    const Interval r(rho);
+    Interval tau = (Interval(g.kp.upper) + Interval(g.kv.upper)) * r +
+                   Interval(g.ki.upper) * (Interval(2.0) * r + Interval(std::abs(s[k]))) /
+                       Interval(law.alpha) * Interval(1.0 + 1e-12) +
+                   Interval(1e-9);
+    if (law.gravity_scale != 1.0)
+      tau = tau + Interval(std::abs(1.0 - law.gravity_scale)) *
+                      Interval(bounds.gravity_abs_max[k].upper);
+    *torque_bound = Up(tau);
+    if (!(Up(tau) < robot.joints[k].effort_limit)) return k;
+  }
+  return -1;
+}
+
+CertifiedSlice MezaSlice(CertifiedSlice slice, const Certificate& certificate,
+                         const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
+                         bool saturation) {
+  const MezaLaw& law = *certificate.theorem.meza_law;
+  const MezaRegion& region = *certificate.region;
+  const int n = static_cast<int>(law.gains.size());
+  const int i = slice.joint_i, j = slice.joint_j;
+  const Eigen::VectorXd s = region.steps[slice.step].omega_shift;
+  // a_k, b_k: guaranteed radii of Ω_c along q̃_k and ω_k alone (W̄ ≤ c there), so by W̄'s
+  // diagonal form in (q̃, ω) at q̇ = 0, Σ (q̃_k/a_k)² + (ω_k/b_k)² ≤ 1 gives W̄ ≤ c.
+  const Eigen::VectorXd a = region.q_tilde_axis, b = region.omega_axis;
+  slice.method = "W̄(x) ≤ c with x = (q̃, 0, ω(0)): the upper quadratic form of V (9) on D ∩ N, "
+                 "as Σ_k (q̃_k/a_k)² + (ω_k/b_k)² ≤ 1 with the guaranteed axis radii a_k of q̃_k "
+                 "and b_k of ω_k (level c = " +
+                 Text(region.level) + "), rounded upward";
+  slice.radius = std::max(a[i], a[j]);
+  slice.reason = "for the ideal loop of the theorem (continuous time, exact velocities, no "
+                 "friction, the plant equal to the model)";
+  if (saturation) {
+    double torque_bound = 0.0;
+    if (const int k = MezaSaturatingJoint(law, region, s, bounds, config.robot, &torque_bound);
+        k >= 0) {
+      return Empty(slice, "with saturation: the torque bound " + Text(torque_bound) +
+                              " N·m of joint " + std::to_string(k + 1) + " over Ω_c is not below "
+                              "its limit " + Text(config.robot.joints[k].effort_limit) +
+                              " N·m, so the saturated loop may leave the theorem's");
+    }
+    slice.reason += "; the torque over Ω_c stays below the actuator limits, so saturation never "
+                    "engages";
+  }
+  if (slice.start == SliceStart::kOmegaZero) {
+    const auto controller = controllers::MakeController(config.controller, config.robot);
+    const int size = controller->state_size();
+    if (size != n && size != 2 * n) {
+      return Empty(slice, "the law's state (size " + std::to_string(size) +
+                              ") has no integral in the layout of Meza's (2)");
+    }
+    slice.controller_state = MezaStartState(size, n, law.alpha, s);
+    slice.inside = [a, i, j](double x, double y) {
+      UpwardRounding upward;
+      const Interval u = Interval(x) / Interval(a[i]), v = Interval(y) / Interval(a[j]);
+      return Up(u * u + v * v) <= 1.0;
+    };
+    slice.empty = false;
+    slice.reason = "start ω(0) = 0 (∫q̃(0) = (s − q̃(0))/α), " + slice.reason;
+    return slice;
+  }
+  // The law's own start: ∫q̃(0) = 0, so ω(0) = q̃(0) − s. With a tuned k_i (ε finite) the law's
+  // tuner reads its own ω_c = ω − ω(0), not the paper's ω: the loops agree while both stay where
+  // the tuner is constant, |ω_k| + |ω_k(0)| ≤ ε_k, with |ω_k| ≤ w_k = √(2c/κ_k) on Ω_c.
+  Eigen::VectorXd w(n);
+  {
+    UpwardRounding upward;
+    for (int k = 0; k < n; ++k) {
+      const double kappa = region.lower_form(2 * n + k, 2 * n + k);
+      w[k] = SqrtUp(Up(Interval(2.0) * Interval(region.level) / Interval(kappa)));
+    }
+  }
+  Eigen::VectorXd epsilon(n);
+  for (int k = 0; k < n; ++k) epsilon[k] = law.gains[k].ki_constant_radius;
+  // Smallest value of the test over the plane, q̃_k = s_k a_k²/(a_k² + b_k²) on the slice joints:
+  // Σ_slice s_k²/(a_k² + b_k²) + Σ_other (s_k/b_k)². At least 1: nothing is certified.
+  double least = 0.0;
+  for (int k = 0; k < n; ++k) {
+    least += k == i || k == j ? s[k] * s[k] / (a[k] * a[k] + b[k] * b[k])
+                              : (s[k] / b[k]) * (s[k] / b[k]);
+  }
+  if (!(least < 1.0)) {
+    return Empty(slice, "zero-integral starts have ω(0) = q̃(0) − s with ‖s‖ = " + Text(s.norm()) +
+                            " rad·s (the integral has gravity to hold), outside Ω_c (radii of ω "
+                            "about " + Text(b.minCoeff()) + " rad·s): start from ω(0) = 0 "
+                            "(omega-zero) to compare with the certified region");
+  }
+  slice.inside = [a, b, s, w, epsilon, i, j, n](double x, double y) {
+    UpwardRounding upward;
+    Interval sum(0.0);
+    for (int k = 0; k < n; ++k) {
+      const double q = k == i ? x : k == j ? y : 0.0;
+      const Interval omega = Interval(q) - Interval(s[k]);
+      if (std::isfinite(epsilon[k]) && !(Up(Interval(w[k]) + Interval(abs(omega))) <= epsilon[k]))
+        return false;
+      const Interval u = Interval(q) / Interval(a[k]), v = omega / Interval(b[k]);
+      sum = sum + u * u + v * v;
+    }
+    return Up(sum) <= 1.0;
+  };
+  slice.empty = false;
+  slice.reason = "start from the law's zero integral, ω(0) = q̃(0) − s, " + slice.reason;
+  return slice;
+}
+
+// V* such that V(0) = ½ Σ K_p,k q̃_k² < V* keeps PD + g below every limit: V is non-increasing
+// while the loops agree, and |q̃_k| ≤ √(2V/K_p,k), ‖q̇‖ ≤ √(2V/μ) (μ ≤ λ_min(M)) give
+// |τ_k| ≤ √(2V) (√K_p,k + K_v,k/√μ) + max|g_k|. V* ≤ ½ K_p,k δ_k² keeps q in the box the bounds
+// hold on (δ_k: distance of q_d,k to its edge). Rounded down; 0 when nothing is certified.
+double PdGravityLevel(const PdFamilyLaw& law, const analysis::JointSpaceBounds& bounds,
+                      const models::RobotModel<double>& robot, const Eigen::VectorXd& q_d,
+                      std::string* why) {
+  UpwardRounding upward;
+  const double mu = bounds.inertia_eigen_min.lower;
+  if (!(mu > 0.0)) {
+    *why = "no positive lower bound of λ_min(M)";
+    return 0.0;
+  }
+  const double root_mu = SqrtDown(mu);
+  double level = kInfinity;
+  for (int k = 0; k < law.Kp.size(); ++k) {
+    const double limit = robot.joints[k].effort_limit;
+    if (std::isfinite(limit)) {
+      const double headroom = Down(Interval(limit) - Interval(bounds.gravity_abs_max[k].upper));
+      if (!(headroom > 0.0)) {
+        *why = "joint " + std::to_string(k + 1) + ": max|g| is not below the limit";
+        return 0.0;
+      }
+      const double slope = Up(Interval(SqrtUp(law.Kp[k])) + Interval(law.Kv[k]) / Interval(root_mu));
+      const Interval r = Interval(headroom) / Interval(slope);
+      level = std::min(level, -Up(Interval(-0.5) * Interval(Down(r * r))));
+    }
+    const bool whole_period = robot.joints[k].IsUnlimitedRevolute() &&
+                              bounds.box.upper[k] - bounds.box.lower[k] >= 2 * M_PI;
+    if (!whole_period) {
+      const double delta = std::min(q_d[k] - bounds.box.lower[k], bounds.box.upper[k] - q_d[k]);
+      if (!(delta > 0.0)) {
+        *why = "the set-point is on or outside the box of the bounds";
+        return 0.0;
+      }
+      level = std::min(level, -Up(Interval(-0.5) * Interval(law.Kp[k]) * Interval(delta) *
+                                  Interval(delta)));
+    }
+  }
+  return level;
+}
+
+CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
+                       const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
+                       bool saturation) {
+  const PdFamilyLaw& law = *certificate.theorem.pd_law;
+  if (!law.gravity_compensation || !law.exact_gravity) {
+    return Empty(slice, std::string(law.gravity_compensation ? "ĝ ≠ g" : "no gravity compensation") +
+                            ": the theorem bounds the steady-state error, it does not say the "
+                            "error goes to zero");
+  }
+  const std::string ideal = "for the ideal loop of the theorem (continuous time, exact "
+                            "velocities, no friction, the plant equal to the model)";
+  bool never_saturates = true;
+  for (const Obligation& o : certificate.theorem.obligations)
+    if (o.id == "reyes.torque_within_limits" && o.status != Status::kHolds) never_saturates = false;
+  if (!saturation || never_saturates) {
+    slice.global = true;
+    slice.empty = false;
+    slice.radius = kInfinity;
+    slice.method = certificate.theorem.theorem + ": global asymptotic stability";
+    slice.reason = ideal + (saturation ? "; the law is certified never to saturate" : "");
+    slice.inside = [](double, double) { return true; };
+    return slice;
+  }
+  if (law.shape != PdShape::kLinear) {
+    return Empty(slice, "with saturation: the law may saturate, and no sublevel set free of "
+                        "saturation is derived for the shaped laws");
+  }
+  std::string why;
+  const double level =
+      PdGravityLevel(law, bounds, config.robot, config.task.setpoints[slice.step], &why);
+  if (!(level > 0.0)) return Empty(slice, "with saturation: " + why);
+  const int i = slice.joint_i, j = slice.joint_j;
+  const double kp_i = law.Kp[i], kp_j = law.Kp[j];
+  {
+    UpwardRounding upward;
+    slice.radius = std::max(SqrtUp(Up(Interval(2.0) * Interval(level) / Interval(kp_i))),
+                            SqrtUp(Up(Interval(2.0) * Interval(level) / Interval(kp_j))));
+  }
+  slice.method = "½ q̃ᵀK_p q̃ < V* = " + Text(level) +
+                 " J from rest: V = ½q̇ᵀMq̇ + ½q̃ᵀK_p q̃ does not increase, and below V* the "
+                 "torque bound √(2V)(√k_p + k_v/√λ_min(M)) + max|g| is under every limit and q "
+                 "stays in the box of the bounds";
+  slice.reason = ideal + "; saturation never engages below V*";
+  slice.inside = [level, kp_i, kp_j](double x, double y) {
+    UpwardRounding upward;
+    const Interval v = Interval(0.5) * (Interval(kp_i) * Interval(x) * Interval(x) +
+                                        Interval(kp_j) * Interval(y) * Interval(y));
+    return Up(v) < level;
+  };
+  slice.empty = false;
+  return slice;
+}
+
+}  // namespace
+
+std::string ToString(SliceStart start) {
+  return start == SliceStart::kOmegaZero ? "omega-zero" : "controller";
+}
+
+CertifiedSlice MakeCertifiedSlice(const Certificate& certificate, const analysis::Config& config,
+                                  const analysis::JointSpaceBounds& bounds, int joint_i,
+                                  int joint_j, int step, SliceStart start, bool saturation) {
+  const int n = config.robot.dof();
+  if (joint_i < 0 || joint_i >= n || joint_j < 0 || joint_j >= n || joint_i == joint_j)
+    throw std::invalid_argument("MakeCertifiedSlice: joints must be two different indices in 0.." +
+                                std::to_string(n - 1));
+  if (step < 0 || step >= config.task.steps())
+    throw std::invalid_argument("MakeCertifiedSlice: step " + std::to_string(step) +
+                                " is not a step of the task");
+  CertifiedSlice slice;
+  slice.joint_i = joint_i;
+  slice.joint_j = joint_j;
+  slice.step = step;
+  slice.start = start;
+  slice.method = "none";
+  if (certificate.verdict != Verdict::kCertified)
+    return Empty(slice, "the verdict is " + ToString(certificate.verdict) + ": nothing is certified");
+  if (certificate.theorem.kind == TheoremKind::kMeza && certificate.region &&
+      certificate.region->valid)
+    return MezaSlice(slice, certificate, config, bounds, saturation);
+  if (certificate.theorem.kind == TheoremKind::kPdFamily && certificate.theorem.pd_law)
+    return PdSlice(slice, certificate, config, bounds, saturation);
+  return Empty(slice, "the certificate has no region of attraction");
+}
+
+}  // namespace robocert::proofs

@@ -1,0 +1,204 @@
+// The certified slice (proofs/certified_slice.h) on the shipped examples: what each theorem
+// gives on the (q̃_1, q̃_2) plane, checked against independent evaluations — the true V of (8)
+// at the slice's points, ideal-loop simulations whose torque must stay under the limits, and
+// radii from the closed forms.
+
+#include "proofs/certified_slice.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "analysis/bounds_cache.h"
+#include "analysis/simulator.h"
+#include "analysis/task.h"
+#include "controllers/controller_config.h"
+
+namespace robocert::proofs {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Certified {
+  analysis::Config config;
+  analysis::JointSpaceBounds bounds;
+  Certificate certificate;
+};
+
+// The certify pipeline as `robocert certify` runs it (bounds through the test cache), with a
+// small falsification: these tests are about the slice, not the falsification.
+Certified CertifyExample(const std::string& path, double gravity_mass_scale = 1.0) {
+  Certified c{analysis::LoadConfig(path), {}, {}};
+  c.config.certify.samples = 8;
+  c.config.certify.vdot_samples = 64;
+  c.config.controller.gravity_model.mass_scale = gravity_mass_scale;
+  analysis::BoundsOptions options;
+  options.rel_gap = c.config.certify.rel_gap;
+  options.time_limit = c.config.certify.time_limit;
+  c.bounds = analysis::CachedJointSpaceBounds(c.config.robot,
+                                              models::DefaultJointBox(c.config.robot), options);
+  c.certificate = Certify(c.config, c.bounds);
+  return c;
+}
+
+CertifiedSlice SliceOf(const Certified& c, SliceStart start, bool saturation) {
+  return MakeCertifiedSlice(c.certificate, c.config, c.bounds, 0, 1, 0, start, saturation);
+}
+
+TEST(CertifiedSlice, PdGravityWithoutSaturationIsTheWholePlane) {
+  const Certified c = CertifyExample("examples/pd-gravity.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, false);
+  EXPECT_TRUE(slice.global);
+  EXPECT_FALSE(slice.empty);
+  EXPECT_TRUE(std::isinf(slice.radius));
+  EXPECT_TRUE(slice.inside(3.0, -3.0));
+  EXPECT_TRUE(slice.inside(0.0, 0.0));
+  EXPECT_FALSE(slice.controller_state);
+}
+
+// With saturation, PD + g is certified on ½ q̃ᵀK_p q̃ < V*, the largest level on which the
+// torque bound √(2V)(√k_p + k_v/√μ) + max|g| stays under both limits (200 and 15 N·m). V* is
+// recomputed here from the bounds; then ideal-loop runs from just inside the boundary must
+// never command more than the limits (so saturation never engages, as claimed).
+TEST(CertifiedSlice, PdGravityWithSaturationIsTheLevelSetThatNeverSaturates) {
+  const Certified c = CertifyExample("examples/pd-gravity.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified);
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, true);
+  ASSERT_FALSE(slice.empty) << slice.reason;
+  EXPECT_FALSE(slice.global);
+  const PdFamilyLaw& law = *c.certificate.theorem.pd_law;
+  const double mu = c.bounds.inertia_eigen_min.lower;
+  double level = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2; ++k) {
+    const double headroom =
+        c.config.robot.joints[k].effort_limit - c.bounds.gravity_abs_max[k].upper;
+    const double r = headroom / (std::sqrt(law.Kp[k]) + law.Kv[k] / std::sqrt(mu));
+    level = std::min(level, 0.5 * r * r);
+  }
+  // The box of the unlimited CICESE joints is a full period: no box term.
+  const double r1 = std::sqrt(2 * level / law.Kp[0]), r2 = std::sqrt(2 * level / law.Kp[1]);
+  EXPECT_NEAR(slice.radius, std::max(r1, r2), 1e-9 * std::max(r1, r2));
+  EXPECT_TRUE(slice.inside(0.999 * r1, 0.0));
+  EXPECT_FALSE(slice.inside(1.001 * r1, 0.0));
+  EXPECT_TRUE(slice.inside(0.0, -0.999 * r2));
+  EXPECT_FALSE(slice.inside(0.0, -1.001 * r2));
+
+  const auto controller = controllers::MakeController(c.config.controller, c.config.robot);
+  analysis::SimulatorOptions ideal;
+  ideal.saturation = false;
+  ideal.viscous_friction = ideal.coulomb_friction = Eigen::VectorXd::Zero(2);
+  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  for (int k = 0; k < 8; ++k) {
+    const double angle = 2 * std::numbers::pi * k / 8;
+    const Eigen::Vector2d q_tilde(0.999 * r1 * std::cos(angle), 0.999 * r2 * std::sin(angle));
+    ASSERT_TRUE(slice.inside(q_tilde[0], q_tilde[1]));
+    const auto trace =
+        analysis::Simulate(c.config.robot, *controller, analysis::SetpointTask(q_d, 2.0, q_d - q_tilde),
+                           ideal);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LT(trace.tau_cmd.row(i).cwiseAbs().maxCoeff(), c.config.robot.joints[i].effort_limit)
+          << "direction " << k << ", joint " << i + 1;
+    }
+  }
+}
+
+// PD without g: the certified result is a unique equilibrium near q_d and a bound on its
+// error, not convergence to q_d, so no start is certified to converge (even q̃ = 0 moves).
+TEST(CertifiedSlice, PdWithoutGravityCompensationCertifiesNoConvergence) {
+  const Certified c = CertifyExample("tests/data/certify/pd-no-gravity.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, false);
+  EXPECT_TRUE(slice.empty);
+  EXPECT_THAT(slice.reason, HasSubstr("steady-state error"));
+  EXPECT_FALSE(slice.inside(0.0, 0.0));
+}
+
+// ĝ ≠ g: the exact-compensation hypothesis fails, the verdict is rejected, nothing certified.
+TEST(CertifiedSlice, InexactGravityCompensationCertifiesNothing) {
+  const Certified c = CertifyExample("examples/pd-gravity.yaml", 0.9);
+  ASSERT_EQ(c.certificate.verdict, Verdict::kRejected) << c.certificate.reason;
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, false);
+  EXPECT_TRUE(slice.empty);
+  EXPECT_FALSE(slice.inside(0.0, 0.0));
+}
+
+// Meza's slice at ω(0) = 0: every point it accepts has V ≤ c by an independent evaluation of
+// V (8) (MezaClosedLoop::V: the tuner integrals and the potential energy, no quadratic bound),
+// and its extent along each axis is the region's guaranteed axis radius.
+TEST(CertifiedSlice, MezaOmegaZeroSliceLiesInOmegaC) {
+  const Certified c = CertifyExample("examples/meza-fuzzy-pid.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kOmegaZero, true);
+  ASSERT_FALSE(slice.empty) << slice.reason;
+  const MezaRegion& region = *c.certificate.region;
+  const Eigen::VectorXd& a = region.q_tilde_axis;
+  EXPECT_EQ(slice.radius, std::max(a[0], a[1]));
+  EXPECT_TRUE(slice.inside(0.999 * a[0], 0.0));
+  EXPECT_FALSE(slice.inside(1.001 * a[0], 0.0));
+  EXPECT_TRUE(slice.inside(0.0, -0.999 * a[1]));
+  EXPECT_FALSE(slice.inside(0.0, -1.001 * a[1]));
+
+  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  const MezaClosedLoop loop(*c.certificate.theorem.meza_law, c.config.robot, q_d);
+  int accepted = 0;
+  for (int u = -20; u <= 20; ++u) {
+    for (int v = -20; v <= 20; ++v) {
+      const double x = slice.radius * u / 20.0, y = slice.radius * v / 20.0;
+      if (!slice.inside(x, y)) continue;
+      ++accepted;
+      Eigen::VectorXd state = Eigen::VectorXd::Zero(6);
+      state << x, y, 0, 0, 0, 0;
+      EXPECT_LE(loop.V(state), region.level) << x << ", " << y;
+    }
+  }
+  EXPECT_GT(accepted, 100);
+  // The start: the fuzzy law's state (∫q̃, ω) with the paper's ω(0) = α∫q̃ + q̃ − s = 0.
+  ASSERT_TRUE(slice.controller_state);
+  const Eigen::Vector2d q_tilde(0.5 * a[0], -0.5 * a[1]);
+  const Eigen::VectorXd z = slice.controller_state(q_tilde);
+  ASSERT_EQ(z.size(), 4);
+  const double alpha = c.certificate.theorem.meza_law->alpha;
+  const Eigen::VectorXd omega = alpha * z.head(2) + q_tilde - loop.omega_shift();
+  EXPECT_LT(omega.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(z.tail(2), Eigen::Vector2d::Zero());
+}
+
+// From the law's own zero integral, ω(0) = q̃(0) − s with s = α g(q_d)/k_iu far larger than the
+// radius of Ω_c in ω (ε = 0.573° s): nothing is certified, and the reason says which start is.
+TEST(CertifiedSlice, MezaZeroIntegralStartsAreNotCertifiedForTheExample) {
+  const Certified c = CertifyExample("examples/meza-fuzzy-pid.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified);
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, true);
+  EXPECT_TRUE(slice.empty);
+  EXPECT_THAT(slice.reason, HasSubstr("omega-zero"));
+  EXPECT_FALSE(slice.inside(0.0, 0.0));
+  EXPECT_FALSE(c.certificate.region->steps[0].zero_integral_start_covered);
+}
+
+TEST(CertifiedSlice, ARejectedCertificateCertifiesNothing) {
+  const Certified c = CertifyExample("tests/data/certify/pid-kp-below-gravity.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kRejected);
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, false);
+  EXPECT_TRUE(slice.empty);
+  EXPECT_THAT(slice.reason, HasSubstr("rejected"));
+}
+
+TEST(CertifiedSlice, JointsOutOfRangeThrow) {
+  const Certified c = CertifyExample("examples/pd-gravity.yaml");
+  EXPECT_THROW(MakeCertifiedSlice(c.certificate, c.config, c.bounds, 0, 2, 0,
+                                  SliceStart::kOmegaZero, false),
+               std::invalid_argument);
+  EXPECT_THROW(MakeCertifiedSlice(c.certificate, c.config, c.bounds, 1, 1, 0,
+                                  SliceStart::kOmegaZero, false),
+               std::invalid_argument);
+  EXPECT_THROW(MakeCertifiedSlice(c.certificate, c.config, c.bounds, 0, 1, 5,
+                                  SliceStart::kOmegaZero, false),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace robocert::proofs
