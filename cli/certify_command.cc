@@ -71,7 +71,7 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
 
 void AddCertifyCommand(CLI::App& app, int* exit_code) {
   struct Options {
-    std::string config, json, junit, report, gnuplot;
+    std::string config, json, junit, report, gnuplot, report_start{"auto"};
     std::optional<double> rel_gap, time_limit;
     bool no_cache{false};
     int report_grid{reports::ReportOptions{}.basin_grid};
@@ -98,6 +98,11 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   command->add_option("--report-horizon", options->report_horizon,
                       "report: simulated time per basin start [s]")
       ->capture_default_str();
+  command->add_option("--report-start", options->report_start,
+                      "report: the controller state of the slice's starts: auto (omega-zero "
+                      "where the certificate has that slice), controller, omega-zero")
+      ->check(CLI::IsMember({"auto", "controller", "omega-zero"}))
+      ->capture_default_str();
   command->add_option("--gnuplot", options->gnuplot,
                       "report: the gnuplot executable (default: $ROBOCERT_GNUPLOT, else gnuplot)");
   command->callback([options, exit_code] {
@@ -107,6 +112,10 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       report_options.basin_grid = options->report_grid;
       report_options.basin_range = options->report_range_deg / kDeg;
       report_options.basin_horizon = options->report_horizon;
+      if (options->report_start == "controller")
+        report_options.slice_start = proofs::SliceStart::kControllerInitialState;
+      if (options->report_start == "omega-zero")
+        report_options.slice_start = proofs::SliceStart::kOmegaZero;
       const char* from_env = std::getenv("ROBOCERT_GNUPLOT");
       report_options.gnuplot.binary = !options->gnuplot.empty() ? options->gnuplot
                                       : from_env && *from_env   ? from_env
@@ -146,7 +155,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     }
     if (!options->report.empty()) {
       const reports::Document report =
-          reports::BuildCertifyReport(record, report_options, std::nullopt);
+          reports::BuildCertifyReport(record, report_options);
       reports::WriteReportDirectory(options->report, report, record_json);
       std::cout << "report: " << options->report << "/report.html\n";
     }

@@ -281,19 +281,84 @@ Section RegionSection(const CertifyRecord& record) {
   return s;
 }
 
-Section SliceSection(const CertifyRecord& record, const ReportOptions& options,
-                     const std::optional<CertifiedSliceView>& slice) {
+// The certificate's slice on (q̃_1, q̃_2) about the first set-point, for runs with saturation,
+// started as `options.slice_start` asks (automatic: ω(0) = 0 where the certificate has that
+// slice). Empty with `why` when there is no certificate to slice.
+std::optional<proofs::CertifiedSlice> SliceOf(const CertifyRecord& record,
+                                              const ReportOptions& options, std::string* why) {
+  if (!record.bounds) {
+    *why = "no joint-space bounds";
+    return std::nullopt;
+  }
+  try {
+    const auto make = [&](proofs::SliceStart start) {
+      return proofs::MakeCertifiedSlice(record.certificate, record.config, *record.bounds, 0, 1,
+                                        0, start, /*saturation=*/true);
+    };
+    if (options.slice_start) return make(*options.slice_start);
+    proofs::CertifiedSlice omega_zero = make(proofs::SliceStart::kOmegaZero);
+    if (omega_zero.controller_state && !omega_zero.empty) return omega_zero;
+    return make(proofs::SliceStart::kControllerInitialState);
+  } catch (const std::exception& e) {
+    *why = e.what();
+    return std::nullopt;
+  }
+}
+
+// Area of the certified set sampled on a points × points grid over [−radius, radius]² [rad²].
+double SampledArea(const analysis::SlicePredicate& inside, double radius, int points) {
+  const double h = 2.0 * radius / (points - 1);
+  int count = 0;
+  for (int b = 0; b < points; ++b)
+    for (int a = 0; a < points; ++a) count += inside(-radius + a * h, -radius + b * h) ? 1 : 0;
+  return count * h * h;
+}
+
+std::string SliceText(const proofs::CertifiedSlice& slice, const analysis::CertifiedComparison& c,
+                      const std::optional<double>& zoom_area, double empirical_area) {
+  std::ostringstream text;
+  text << "Certified slice (starts: " << proofs::ToString(slice.start) << "): ";
+  if (slice.empty) {
+    text << "empty — " << slice.reason << ".";
+    return text.str();
+  }
+  text << (slice.global ? "the whole plane" : "every certified start has √(q̃_1² + q̃_2²) ≤ " +
+                                                  FormatUpper(slice.radius * kDeg, 4) + " deg")
+       << "; " << slice.method << ". Certified points of the basin's grid: " << c.inside_count
+       << " (counted as whole cells: " << FormatNumber(c.certified_area * kDeg * kDeg, 4)
+       << " deg², ratio certified/empirical " << FormatNumber(c.ratio, 3)
+       << ", which overstates a set smaller than a cell). ";
+  if (zoom_area) {
+    text << "Sampled on the zoomed panel's finer grid, the certified area is about "
+         << FormatNumber(*zoom_area * kDeg * kDeg, 3) << " deg², "
+         << FormatNumber(*zoom_area / std::max(empirical_area, 1e-300), 3)
+         << " of the empirical basin's area (an estimate, not a bound). ";
+  }
+  text << (c.certified_not_converged.empty()
+               ? std::string("Every certified grid point converged.")
+               : "WARNING: " + std::to_string(c.certified_not_converged.size()) +
+                     " certified grid points did not converge in simulation: the certificate "
+                     "claims more than simulation shows (a bug, or tolerances too tight).");
+  if (!slice.reason.empty()) text << " " << slice.reason << ".";
+  return text.str();
+}
+
+Section SliceSection(const CertifyRecord& record, const ReportOptions& options) {
   Section s{"Domain-of-attraction slice", {}};
   const auto& config = record.config;
   if (config.robot.dof() < 2) {
     s.blocks.push_back(Paragraph{"The slice needs two joints; " + config.robot.name + " has one."});
     return s;
   }
+  std::string why;
+  const std::optional<proofs::CertifiedSlice> slice = SliceOf(record, options, &why);
   analysis::BasinOptions basin_options;
   basin_options.grid = options.basin_grid;
   basin_options.range = options.basin_range;
   basin_options.horizon = options.basin_horizon;
   basin_options.threads = options.threads;
+  // The runs start where the certificate speaks (ω(0) = 0 preloads the integral).
+  if (slice && slice->controller_state) basin_options.controller_state = slice->controller_state;
   analysis::SimulatorOptions simulation = config.simulation;
   simulation.saturation = true;
   analysis::BasinResult basin;
@@ -311,38 +376,36 @@ Section SliceSection(const CertifyRecord& record, const ReportOptions& options,
     setup << (k ? ", " : "") << Degrees(basin.setpoint[k]);
   setup << ") deg: a " << basin_options.grid << " × " << basin_options.grid << " grid over ±"
         << Degrees(basin_options.range) << " deg (cell " << Degrees(basin.cell)
-        << " deg), the other errors and all velocities zero, the controller's initial state, "
-        << "saturation on, horizon " << FormatNumber(basin_options.horizon) << " s; converged "
+        << " deg), the other errors and all velocities zero, "
+        << (basin_options.controller_state ? "the controller state of ω(0) = 0"
+                                           : "the controller's own initial state")
+        << ", saturation on, horizon " << FormatNumber(basin_options.horizon) << " s; converged "
         << "when max|q̃| ≤ " << Degrees(basin_options.position_tolerance) << " deg and max|q̇| ≤ "
         << FormatNumber(basin_options.velocity_tolerance) << " rad/s at the horizon. "
         << basin.converged_count << " of " << basin.points() << " starts converged; area "
         << FormatNumber(basin.converged_area * kDeg * kDeg, 4) << " of "
         << FormatNumber(basin.grid_area * kDeg * kDeg, 4) << " deg².";
   s.blocks.push_back(Paragraph{setup.str()});
+  // A bounded certified set gets a zoomed panel: on the Meza example it is a fraction of a
+  // degree, far below one cell of the grid.
+  const bool zoom = slice && slice->inside && !slice->empty && std::isfinite(slice->radius) &&
+                    slice->radius > 0.0;
+  const double zoom_radius = zoom ? 1.1 * slice->radius : 0.0;
   std::optional<analysis::CertifiedComparison> comparison;
   if (slice && slice->inside) {
     comparison = analysis::CompareWithCertified(basin, slice->inside);
-    std::ostringstream text;
-    text << "Certified slice (" << slice->method << "): " << comparison->inside_count
-         << " grid points inside, certified area on the grid "
-         << FormatNumber(comparison->certified_area * kDeg * kDeg, 4)
-         << " deg², ratio certified/empirical " << FormatNumber(comparison->ratio, 3) << ". ";
-    text << (comparison->certified_not_converged.empty()
-                 ? std::string("Every certified grid point converged.")
-                 : "WARNING: " + std::to_string(comparison->certified_not_converged.size()) +
-                       " certified grid points did not converge in simulation: the certificate "
-                       "claims more than simulation shows (a bug, or tolerances too tight).");
-    s.blocks.push_back(Paragraph{text.str()});
+    std::optional<double> zoom_area;
+    if (zoom) zoom_area = SampledArea(slice->inside, zoom_radius, options.zoom_points);
+    s.blocks.push_back(
+        Paragraph{SliceText(*slice, *comparison, zoom_area, basin.converged_area)});
   } else {
-    s.blocks.push_back(Paragraph{
-        "No certified slice is drawn: " +
-        (slice ? slice->method
-               : std::string("this verdict gives no certified set on the slice")) + "."});
+    s.blocks.push_back(Paragraph{"No certified slice: " +
+                                 (slice ? slice->reason : why) + "."});
   }
   s.blocks.push_back(Figure{RenderPlot(BasinPlot(basin, comparison), options.gnuplot)});
-  if (slice && slice->inside && slice->radius > 0.0)
+  if (zoom)
     s.blocks.push_back(Figure{RenderPlot(
-        CertifiedSlicePlot(basin, slice->inside, slice->radius, options.zoom_points),
+        CertifiedSlicePlot(basin, slice->inside, zoom_radius, options.zoom_points),
         options.gnuplot)});
   return s;
 }
@@ -441,8 +504,7 @@ std::string Validate(const ReportOptions& o) {
   return m.str();
 }
 
-Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options,
-                            const std::optional<CertifiedSliceView>& slice) {
+Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options) {
   Document d;
   d.title = "robocert certify " + record.provenance.config + ": " +
             proofs::ToString(record.certificate.verdict);
@@ -454,7 +516,7 @@ Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& op
                 ObligationsSection(record),
                 AlphaSection(record, options.gnuplot),
                 RegionSection(record),
-                SliceSection(record, options, slice),
+                SliceSection(record, options),
                 SimulationSection(record, options.gnuplot),
                 FalsificationSection(record),
                 ReproducibilitySection(record)};

@@ -10,18 +10,12 @@
 #include <string>
 
 #include "analysis/basin.h"
+#include "proofs/certified_slice.h"
 #include "reports/document.h"
 #include "reports/gnuplot.h"
 #include "reports/record.h"
 
 namespace robocert::reports {
-
-/// The certified sublevel set's slice through the basin's plane, as the report draws it.
-struct CertifiedSliceView {
-  analysis::SlicePredicate inside;  ///< true only where membership is proven
-  double radius{0.0};  ///< half-width of the zoomed panel, e.g. a bound of the set [rad]
-  std::string method;  ///< how `inside` decides, for the reader
-};
 
 struct ReportOptions {
   GnuplotOptions gnuplot;
@@ -32,16 +26,20 @@ struct ReportOptions {
   double basin_horizon{4.0};             ///< simulated time per start [s]
   int threads{0};                        ///< basin worker threads; 0: all cores
   int zoom_points{41};  ///< samples per axis of the zoomed certified slice
+  /// Which controller state the slice's starts stand for (proofs/certified_slice.h). Empty:
+  /// ω(0) = 0 when the certificate has such a slice (Meza: where Ω_c speaks; zero-integral
+  /// starts lie outside it when the integral holds gravity), else the law's own initial state.
+  std::optional<proofs::SliceStart> slice_start;
 };
 
 /// Empty when valid; else "--report-FIELD = VALUE: RULE".
 std::string Validate(const ReportOptions& options);
 
 /// Builds the report: simulates the config's task and the basin slice (q̃_1, q̃_2) around the
-/// first set-point (robots with ≥ 2 joints), draws every plot with gnuplot, and lays out the
-/// sections. A failing plot or simulation becomes a sentence in the report, not an error.
-/// `slice` is the certified slice when one is known (it is drawn beside the basin).
-Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options,
-                            const std::optional<CertifiedSliceView>& slice);
+/// first set-point (robots with ≥ 2 joints) beside the certificate's slice
+/// (proofs::MakeCertifiedSlice, with saturation on as the basin runs), draws every plot with
+/// gnuplot, and lays out the sections. A failing plot or simulation becomes a sentence in the
+/// report, not an error.
+Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& options);
 
 }  // namespace robocert::reports

@@ -28,11 +28,12 @@ const std::vector<std::string> kSections = {
     "Domain of attraction", "Domain-of-attraction slice", "Simulation of the task",
     "Falsification",   "Reproducibility"};
 
-// The plots of the Meza example: 3 tuners × 2 joints, α, the basin, the simulation's three.
+// The plots of the Meza example: 3 tuners × 2 joints, α, the basin and the zoomed certified
+// slice, the simulation's three.
 const std::set<std::string> kPlots = {
     "tuner-joint1-kp.svg", "tuner-joint1-kv.svg", "tuner-joint1-ki.svg", "tuner-joint2-kp.svg",
     "tuner-joint2-kv.svg", "tuner-joint2-ki.svg", "alpha.svg",           "basin.svg",
-    "sim-positions.svg",   "sim-torques.svg",     "sim-error.svg"};
+    "basin-certified.svg", "sim-positions.svg",   "sim-torques.svg",     "sim-error.svg"};
 
 std::set<std::string> SvgFiles(const fs::path& dir) {
   std::set<std::string> names;
@@ -69,10 +70,10 @@ TEST(CertifyReport, MezaReportHasEverySectionParsesAndOpensWithTheVerdict) {
   EXPECT_THAT(first_line, HasSubstr("margin"));
 
   // The content the issue asks for, by the words a reader looks for.
-  for (const std::string& phrase :
+  for (const char* phrase :
        {"cicese-2dof", "model hash", "fuzzy-pid", "k_c (Coriolis)", "(11)", "sound", "literal",
         "chosen α = 2", "η = ", "Level c = ", "guaranteed initial error", "11 × 11 grid",
-        "horizon 2 s", "max|τ| [N·m]", "sampled starts converged", "No counterexample",
+        "horizon 2 s", "Certified slice (starts: omega-zero)", "Every certified grid point converged", "max|τ| [N·m]", "sampled starts converged", "No counterexample",
         "git commit", "config hash", "command line: robocert certify", "date (UTC): "}) {
     EXPECT_NE(html.find(phrase), std::string::npos) << "report.html lacks: " << phrase;
   }
