@@ -131,6 +131,21 @@ TEST(CertifyCommand, PdGravityWithPositiveGainsCertifies) {
   EXPECT_EQ(r["falsification"]["converged"], r["falsification"]["samples"]);
 }
 
+TEST(CertifyCommand, RecordCarriesTheProvenanceOfTheRun) {
+  int code = -1;
+  const std::string config = "tests/data/certify/pd-gravity-positive.yaml";
+  const nlohmann::json r = Certify(config, &code);
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["config"], config);
+  // FNV-1a 64 of the file: 16 hex digits, the same on every run.
+  EXPECT_EQ(r["config_hash"].get<std::string>().size(), 16u);
+  EXPECT_EQ(Certify(config, &code)["config_hash"], r["config_hash"]);
+  EXPECT_THAT(r["command_line"].get<std::string>(), HasSubstr("robocert certify " + config));
+  EXPECT_THAT(r["date"].get<std::string>(),
+              ::testing::MatchesRegex("[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z"));
+  EXPECT_FALSE(r["robocert_version"].get<std::string>().empty());
+}
+
 TEST(CertifyCommand, TanhLawAboveTheTorqueLimitSaysSo) {
   int code = -1;
   std::string out;
