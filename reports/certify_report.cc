@@ -1,5 +1,7 @@
 #include "reports/certify_report.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -34,8 +36,9 @@ std::string OptionalNumber(const std::optional<double>& x, double scale = 1.0) {
 
 std::string Headline(const CertifyRecord& record) {
   const proofs::Certificate& c = record.certificate;
-  std::string line = Upper(proofs::ToString(c.verdict)) + " — " +
-                     (c.theorem.theorem.empty() ? std::string("no theorem") : c.theorem.theorem);
+  if (c.theorem.kind == proofs::TheoremKind::kNone || c.theorem.obligations.empty())
+    return Upper(proofs::ToString(c.verdict)) + " — " + c.reason;
+  std::string line = Upper(proofs::ToString(c.verdict)) + " — " + c.theorem.theorem;
   if (c.verdict == proofs::Verdict::kRefuted && c.falsification && c.falsification->counterexample)
     return line + ": counterexample (" + c.falsification->counterexample->kind + ")";
   if (const auto o = DecidingObligation(c)) {

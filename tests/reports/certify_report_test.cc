@@ -104,6 +104,21 @@ TEST(CertifyReport, MezaReportHasEverySectionParsesAndOpensWithTheVerdict) {
   EXPECT_THAT(record["command_line"].get<std::string>(), HasSubstr("--report"));
 }
 
+TEST(CertifyReport, RejectedReportOpensWithTheFailingObligationAndItsNegativeMargin) {
+  const auto dir = testing::ScratchDirectory("certify_report_rejected");
+  const auto report = dir / "report";
+  // tests/data/certify/pid-kp-below-gravity.yaml: k_p1 = 40.1 N·m/rad below a + 2b = 42.1.
+  const auto run = testing::CertifyWithReport(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/pid-kp-below-gravity.yaml", report, 3);
+  ASSERT_EQ(run.exit_code, 1) << run.out << run.err;
+  const std::string md = ReadFile(report / "report.md");
+  const std::string first_line = md.substr(0, md.find('\n'));
+  EXPECT_THAT(first_line, StartsWith("# REJECTED"));
+  EXPECT_THAT(first_line, HasSubstr("deciding obligation (10) joint 1 fails, margin -"));
+  ExpectSectionsInOrder(md, "## ", "\n");
+  EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
+}
+
 TEST(CertifyReport, WithoutGnuplotTheReportStillRendersAndSaysWhichPlotsAreAbsent) {
   const auto dir = testing::ScratchDirectory("certify_report_nognuplot");
   const auto report = dir / "report";
