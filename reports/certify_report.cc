@@ -62,7 +62,8 @@ Section VerdictSection(const CertifyRecord& record) {
                "right side) is "
              : "Decided by ") +
         o->id + " " + o->equation + (o->joint >= 0 ? ", joint " + JointLabel(*o) : "") + ": " +
-        o->statement + "; margin " + FormatLower(o->margin) + " (a guaranteed lower bound of lhs − rhs)."});
+        o->statement + "; margin " + FormatLower(o->margin) +
+        " (a guaranteed lower bound of lhs − rhs)."});
   if (!c.theorem.notes.empty()) s.blocks.push_back(BulletList{c.theorem.notes});
   return s;
 }
@@ -107,14 +108,16 @@ void AddFuzzyTuners(const controllers::FuzzyPidParameters& p, const GnuplotOptio
       std::string breakpoints, outputs;
       for (int k = 0; k < 4; ++k) breakpoints += (k ? ", " : "") + Degrees(tuner.p[k]);
       for (int k = 0; k < 3; ++k) outputs += (k ? ", " : "") + FormatNumber(tuner.k[k], 5);
-      t.rows.push_back({std::to_string(i + 1), g.name, g.input, breakpoints,
-                        outputs + " " + g.unit});
-      figures.push_back(Figure{RenderPlot(TunerPlot(static_cast<int>(i), g.name, tuner, g.unit),
-                                          gnuplot)});
+      t.rows.push_back(
+          {std::to_string(i + 1), g.name, g.input, breakpoints, outputs + " " + g.unit});
+      figures.push_back(
+          Figure{RenderPlot(TunerPlot(static_cast<int>(i), g.name, tuner, g.unit), gnuplot)});
     }
   }
-  s->blocks.push_back(Paragraph{"Fuzzy self-tuning PID (Meza et al., eq. (2) with the tuners of "
-                                "Section V), α = " + FormatNumber(p.alpha) + " 1/s."});
+  s->blocks.push_back(
+      Paragraph{"Fuzzy self-tuning PID (Meza et al., eq. (2) with the tuners of "
+                "Section V), α = " +
+                FormatNumber(p.alpha) + " 1/s."});
   s->blocks.push_back(t);
   s->blocks.insert(s->blocks.end(), figures.begin(), figures.end());
 }
@@ -123,9 +126,9 @@ Section ControllerSection(const CertifyRecord& record, const GnuplotOptions& gnu
   const auto& spec = record.config.controller;
   const auto& theorem = record.certificate.theorem;
   Section s{"Controller and gains", {}};
-  s.blocks.push_back(Paragraph{"Controller " + spec.type + (spec.gravity_compensation
-                                                                 ? ", with gravity compensation ĝ(q)."
-                                                                 : ".")});
+  s.blocks.push_back(
+      Paragraph{"Controller " + spec.type +
+                (spec.gravity_compensation ? ", with gravity compensation ĝ(q)." : ".")});
   if (const auto* fuzzy = std::get_if<controllers::FuzzyPidParameters>(&spec.parameters))
     AddFuzzyTuners(*fuzzy, gnuplot, &s);
   if (const auto& law = theorem.meza_law) {
@@ -138,9 +141,9 @@ Section ControllerSection(const CertifyRecord& record, const GnuplotOptions& gnu
                         FormatRange(g.kv.lower, g.kv.upper), FormatRange(g.ki.lower, g.ki.upper),
                         FormatNumber(g.ki_constant_radius)});
     }
-    s.blocks.push_back(Paragraph{"The gain ranges the theorem uses (Meza Assumption 1), α = " +
-                                 FormatNumber(law->alpha) + " 1/s, gravity the PID holds: " +
-                                 FormatNumber(law->gravity_scale) + " · g(q)."});
+    s.blocks.push_back(Paragraph{
+        "The gain ranges the theorem uses (Meza Assumption 1), α = " + FormatNumber(law->alpha) +
+        " 1/s, gravity the PID holds: " + FormatNumber(law->gravity_scale) + " · g(q)."});
     s.blocks.push_back(t);
   }
   if (const auto& law = theorem.pd_law) {
@@ -167,11 +170,11 @@ void AddEnclosure(const std::string& name, const std::string& unit, const analys
   if (e.witness.size() == robot.dof()) {
     witness.clear();
     for (int k = 0; k < robot.dof(); ++k)
-      witness += (k ? ", " : "") +
-                 FormatNumber(e.witness[k] * (robot.joints[k].type == models::JointType::kRevolute
-                                                  ? kDeg
-                                                  : 1.0),
-                              4);
+      witness +=
+          (k ? ", " : "") +
+          FormatNumber(
+              e.witness[k] * (robot.joints[k].type == models::JointType::kRevolute ? kDeg : 1.0),
+              4);
   }
   const std::string sound = e.extreme == analysis::Extreme::kMaximum ? "upper" : "lower";
   t->rows.push_back({name, unit, FormatRange(e.lower, e.upper), sound, witness, e.method,
@@ -188,7 +191,8 @@ Section BoundsSection(const CertifyRecord& record) {
   const auto& robot = record.config.robot;
   s.blocks.push_back(Paragraph{
       "Enclosures [lower, upper] of the true extremes over the joint box (printed outward), "
-      "target relative gap " + FormatNumber(b.options.rel_gap) + ", " +
+      "target relative gap " +
+      FormatNumber(b.options.rel_gap) + ", " +
       (b.from_cache ? "read from the cache" : "computed in " + FormatNumber(b.seconds, 3) + " s") +
       ". The sound side decides; the witness (deg for revolute joints) attains the other."});
   Table t{{"bound", "unit", "enclosure", "sound side", "witness q", "method", "gap"}, {}};
@@ -197,8 +201,8 @@ Section BoundsSection(const CertifyRecord& record) {
                  b.gravity_jacobian_row_sum[i], robot, &t);
   AddEnclosure("k_g = max ‖∂g/∂q‖₂", "N·m/rad", b.gravity_lipschitz, robot, &t);
   for (std::size_t i = 0; i < b.inertia_row_sum.size(); ++i)
-    AddEnclosure("Σ_j max|M_" + std::to_string(i + 1) + "j|", "kg·m²", b.inertia_row_sum[i],
-                 robot, &t);
+    AddEnclosure("Σ_j max|M_" + std::to_string(i + 1) + "j|", "kg·m²", b.inertia_row_sum[i], robot,
+                 &t);
   AddEnclosure("min λ_min(M)", "kg·m²", b.inertia_eigen_min, robot, &t);
   AddEnclosure("max λ_max(M)", "kg·m²", b.inertia_eigen_max, robot, &t);
   AddEnclosure("k_c (Coriolis)", "kg·m²", b.coriolis_constant, robot, &t);
@@ -235,8 +239,8 @@ Section AlphaSection(const CertifyRecord& record, const GnuplotOptions& gnuplot)
   Section s{"α interval", {}};
   const auto& m = record.certificate.theorem.meza;
   if (!m) {
-    s.blocks.push_back(Paragraph{"The theorem applied (" + record.certificate.theorem.theorem +
-                                 ") has no α."});
+    s.blocks.push_back(
+        Paragraph{"The theorem applied (" + record.certificate.theorem.theorem + ") has no α."});
     return s;
   }
   s.blocks.push_back(Paragraph{
@@ -254,7 +258,8 @@ Section RegionSection(const CertifyRecord& record) {
   if (const auto& m = c.theorem.meza)
     s.blocks.push_back(Paragraph{"η = " + FormatLower(m->eta) +
                                  " (every η below it satisfies (14); radius of the ball D in x = "
-                                 "(q̃, q̇, ω)), ε = " + FormatNumber(m->epsilon) + " rad·s."});
+                                 "(q̃, q̇, ω)), ε = " +
+                                 FormatNumber(m->epsilon) + " rad·s."});
   if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound) {
     std::string bound;
     for (Eigen::Index i = 0; i < p->steady_state_error_bound->size(); ++i)
@@ -266,14 +271,15 @@ Section RegionSection(const CertifyRecord& record) {
     s.blocks.push_back(Paragraph{
         c.theorem.kind == proofs::TheoremKind::kPdFamily
             ? "The PD-family result is global when its obligations hold: no sublevel set to size."
-            : "No sublevel set: " + (r ? r->message : std::string("the obligations do not hold."))});
+            : "No sublevel set: " +
+                  (r ? r->message : std::string("the obligations do not hold."))});
     return s;
   }
   s.blocks.push_back(Paragraph{"Level c = " + FormatLower(r->level) +
                                " of Ω_c = {V ≤ c} (Lyapunov function (8)) inside D; every x "
-                               "with ‖x‖ ≤ " + FormatLower(r->ball_radius) + " lies in Ω_c."});
-  Table t{{"joint", "guaranteed initial error |q̃_i| [deg]", "|q̇_i| [rad/s]", "|ω_i| [rad·s]"},
-          {}};
+                               "with ‖x‖ ≤ " +
+                               FormatLower(r->ball_radius) + " lies in Ω_c."});
+  Table t{{"joint", "guaranteed initial error |q̃_i| [deg]", "|q̇_i| [rad/s]", "|ω_i| [rad·s]"}, {}};
   for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i)
     t.rows.push_back({std::to_string(i + 1), FormatLower(r->q_tilde_axis[i] * kDeg, 4),
                       i < r->qd_axis.size() ? FormatLower(r->qd_axis[i], 4) : "-",
@@ -295,8 +301,8 @@ std::optional<proofs::CertifiedSlice> SliceOf(const CertifyRecord& record,
   }
   try {
     const auto make = [&](proofs::SliceStart start) {
-      return proofs::MakeCertifiedSlice(record.certificate, record.config, *record.bounds, 0, 1,
-                                        0, start, /*saturation=*/true);
+      return proofs::MakeCertifiedSlice(record.certificate, record.config, *record.bounds, 0, 1, 0,
+                                        start, /*saturation=*/true);
     };
     if (options.slice_start) return make(*options.slice_start);
     proofs::CertifiedSlice omega_zero = make(proofs::SliceStart::kOmegaZero);
@@ -325,8 +331,9 @@ std::string SliceText(const proofs::CertifiedSlice& slice, const analysis::Certi
     text << "empty — " << slice.reason << ".";
     return text.str();
   }
-  text << (slice.global ? "the whole plane" : "every certified start has √(q̃_1² + q̃_2²) ≤ " +
-                                                  FormatUpper(slice.radius * kDeg, 4) + " deg")
+  text << (slice.global ? "the whole plane"
+                        : "every certified start has √(q̃_1² + q̃_2²) ≤ " +
+                              FormatUpper(slice.radius * kDeg, 4) + " deg")
        << "; " << slice.method << ". Certified points of the basin's grid: " << c.inside_count
        << " (counted as whole cells: " << FormatNumber(c.certified_area * kDeg * kDeg, 4)
        << " deg², ratio certified/empirical " << FormatNumber(c.ratio, 3)
@@ -399,17 +406,15 @@ Section SliceSection(const CertifyRecord& record, const ReportOptions& options) 
     comparison = analysis::CompareWithCertified(basin, slice->inside);
     std::optional<double> zoom_area;
     if (zoom) zoom_area = SampledArea(slice->inside, zoom_radius, options.zoom_points);
-    s.blocks.push_back(
-        Paragraph{SliceText(*slice, *comparison, zoom_area, basin.converged_area)});
+    s.blocks.push_back(Paragraph{SliceText(*slice, *comparison, zoom_area, basin.converged_area)});
   } else {
-    s.blocks.push_back(Paragraph{"No certified slice: " +
-                                 (slice ? slice->reason : why) + "."});
+    s.blocks.push_back(Paragraph{"No certified slice: " + (slice ? slice->reason : why) + "."});
   }
   s.blocks.push_back(Figure{RenderPlot(BasinPlot(basin, comparison), options.gnuplot)});
   if (zoom)
-    s.blocks.push_back(Figure{RenderPlot(
-        CertifiedSlicePlot(basin, slice->inside, zoom_radius, options.zoom_points),
-        options.gnuplot)});
+    s.blocks.push_back(Figure{
+        RenderPlot(CertifiedSlicePlot(basin, slice->inside, zoom_radius, options.zoom_points),
+                   options.gnuplot)});
   return s;
 }
 
@@ -465,16 +470,15 @@ Section FalsificationSection(const CertifyRecord& record) {
   s.blocks.push_back(Paragraph{std::to_string(f->converged) + " of " + std::to_string(f->samples) +
                                " sampled starts converged with V non-increasing; V̇ evaluated at " +
                                std::to_string(f->vdot_samples) + " states, max V̇/(‖q̃‖² + ‖q̇‖²) = " +
-                               FormatNumber(f->vdot_max_normalized, 4) + " 1/s. Method: " +
-                               f->method + "."});
+                               FormatNumber(f->vdot_max_normalized, 4) +
+                               " 1/s. Method: " + f->method + "."});
   if (const auto& ce = f->counterexample) {
     std::string state;
     for (Eigen::Index k = 0; k < ce->state.size(); ++k)
       state += (k ? ", " : "") + FormatNumber(ce->state[k], 6);
-    s.blocks.push_back(Paragraph{"Counterexample (" + ce->kind + ", step " +
-                                 std::to_string(ce->step) + "): x(0) = (" + state +
-                                 ") [rad, rad/s, rad·s], value " + FormatNumber(ce->value) + ". " +
-                                 ce->message});
+    s.blocks.push_back(Paragraph{
+        "Counterexample (" + ce->kind + ", step " + std::to_string(ce->step) + "): x(0) = (" +
+        state + ") [rad, rad/s, rad·s], value " + FormatNumber(ce->value) + ". " + ce->message});
   } else {
     s.blocks.push_back(Paragraph{"No counterexample."});
   }

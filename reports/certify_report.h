@@ -25,7 +25,7 @@ struct ReportOptions {
   double basin_range{std::numbers::pi};  ///< q̃_1, q̃_2 ∈ [−R, R] [rad]
   double basin_horizon{4.0};             ///< simulated time per start [s]
   int threads{0};                        ///< basin worker threads; 0: all cores
-  int zoom_points{41};  ///< samples per axis of the zoomed certified slice
+  int zoom_points{41};                   ///< samples per axis of the zoomed certified slice
   /// Which controller state the slice's starts stand for (proofs/certified_slice.h). Empty:
   /// ω(0) = 0 when the certificate has such a slice (Meza: where Ω_c speaks; zero-integral
   /// starts lie outside it when the integral holds gravity), else the law's own initial state.

@@ -24,9 +24,12 @@ p.absent { color: #a31515; }
 std::string MarkdownCell(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += "<br>";
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += "<br>";
+    else
+      out += c;
   }
   return out;
 }
@@ -111,10 +114,18 @@ std::string HtmlEscape(const std::string& text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
       default:
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
     }
@@ -127,8 +138,8 @@ std::string RenderHtml(const Document& document) {
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
       << "<meta charset=\"utf-8\"/>\n<title>" << HtmlEscape(document.title) << "</title>\n"
       << "<style>" << kStyle << "</style>\n</head>\n<body>\n"
-      << "<h1 class=\"" << VerdictClass(document.headline) << "\">"
-      << HtmlEscape(document.headline) << "</h1>\n";
+      << "<h1 class=\"" << VerdictClass(document.headline) << "\">" << HtmlEscape(document.headline)
+      << "</h1>\n";
   int figure_index = 0;
   for (const Section& section : document.sections) {
     out << "<section>\n<h2>" << HtmlEscape(section.title) << "</h2>\n";

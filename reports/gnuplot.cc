@@ -61,12 +61,11 @@ PlotResult RenderPlot(const PlotSpec& spec, const GnuplotOptions& options) {
     return result;
   }
   for (const auto& [file, contents] : spec.data) std::ofstream(dir / file) << contents;
-  std::ofstream(dir / "plot.gp")
-      << "set encoding utf8\n"
-      << "set terminal svg size " << spec.width << "," << spec.height
-      << " fixed enhanced font 'sans,11' background rgb 'white'\n"
-      << "set output 'plot.svg'\n"
-      << spec.script << "\nset output\n";
+  std::ofstream(dir / "plot.gp") << "set encoding utf8\n"
+                                 << "set terminal svg size " << spec.width << "," << spec.height
+                                 << " fixed enhanced font 'sans,11' background rgb 'white'\n"
+                                 << "set output 'plot.svg'\n"
+                                 << spec.script << "\nset output\n";
   // `timeout` (coreutils) bounds a gnuplot that hangs; stdin from /dev/null so it never waits
   // for a terminal.
   const std::string command = "cd " + SingleQuoted(dir.string()) + " && timeout " +
@@ -82,10 +81,10 @@ PlotResult RenderPlot(const PlotSpec& spec, const GnuplotOptions& options) {
     const std::string log = LastLines(Read(dir / "gnuplot.log"), 3);
     result.error = code == 127 ? "gnuplot not found ('" + options.binary +
                                      "'; install Debian's gnuplot-nox or set ROBOCERT_GNUPLOT)"
-                   : code == 124 ? "gnuplot timed out after " +
-                                       std::to_string(options.timeout_seconds) + " s"
-                                 : "gnuplot ('" + options.binary + "') failed with exit code " +
-                                       std::to_string(code) + (log.empty() ? "" : ": " + log);
+                   : code == 124
+                       ? "gnuplot timed out after " + std::to_string(options.timeout_seconds) + " s"
+                       : "gnuplot ('" + options.binary + "') failed with exit code " +
+                             std::to_string(code) + (log.empty() ? "" : ": " + log);
   }
   std::error_code ignored;
   fs::remove_all(dir, ignored);

@@ -25,8 +25,8 @@ struct PlotSpec {
   std::string caption;  ///< one sentence for the reader, with units
   std::string script;   ///< gnuplot commands after the terminal set-up (no `set output`)
   std::vector<std::pair<std::string, std::string>> data;  ///< (file name, contents)
-  int width{720};       ///< [px]
-  int height{400};      ///< [px]
+  int width{720};                                         ///< [px]
+  int height{400};                                        ///< [px]
 };
 
 /// A drawn plot, or why it is absent.

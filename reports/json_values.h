@@ -3,9 +3,8 @@
 /// Numbers and Eigen vectors as JSON values for the records: JSON has no infinity or NaN, so
 /// those become null ("unlimited" or "undefined", as the key's documentation says).
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace robocert::reports {

@@ -41,7 +41,12 @@ std::string FormatUpper(double x, int digits) { return Directed(x, digits, +1); 
 
 std::string FormatRange(double lower, double upper, int digits) {
   if (lower == upper) return FormatNumber(lower, digits);
-  return "[" + FormatLower(lower, digits) + ", " + FormatUpper(upper, digits) + "]";
+  std::string range = "[";
+  range += FormatLower(lower, digits);
+  range += ", ";
+  range += FormatUpper(upper, digits);
+  range += "]";
+  return range;
 }
 
 }  // namespace robocert::reports

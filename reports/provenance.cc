@@ -55,7 +55,8 @@ std::string CurrentCommandLine() {
   while (std::getline(in, arg, '\0')) {
     // argv[0] is whatever path started the program; the reader needs the command's name.
     if (first) arg = arg.substr(arg.find_last_of('/') + 1);
-    line += (first ? "" : " ") + ShellQuote(arg);
+    if (!first) line += ' ';
+    line += ShellQuote(arg);
     first = false;
   }
   return line.empty() ? "robocert" : line;
@@ -78,9 +79,12 @@ Provenance MakeProvenance(const std::string& config_path) {
 }
 
 nlohmann::json ToJson(const Provenance& p) {
-  return {{"robocert_version", p.robocert_version}, {"git_commit", p.git_commit},
-          {"config", p.config},                     {"config_hash", p.config_hash},
-          {"command_line", p.command_line},         {"date", p.date}};
+  return {{"robocert_version", p.robocert_version},
+          {"git_commit", p.git_commit},
+          {"config", p.config},
+          {"config_hash", p.config_hash},
+          {"command_line", p.command_line},
+          {"date", p.date}};
 }
 
 }  // namespace robocert::reports

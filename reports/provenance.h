@@ -3,9 +3,8 @@
 /// Where a record came from: the build, the input file and the run. Every record robocert
 /// writes (certify, simulate, basin) carries the same keys, so a result can be reproduced.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace robocert::reports {
 

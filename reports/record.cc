@@ -11,8 +11,11 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 nlohmann::json EnclosureJson(const analysis::Enclosure& e) {
-  return {{"lower", Number(e.lower)}, {"upper", Number(e.upper)}, {"gap", Number(e.gap)},
-          {"reached_gap", e.reached_gap}, {"method", e.method}};
+  return {{"lower", Number(e.lower)},
+          {"upper", Number(e.upper)},
+          {"gap", Number(e.gap)},
+          {"reached_gap", e.reached_gap},
+          {"method", e.method}};
 }
 
 nlohmann::json EnclosuresJson(const std::vector<analysis::Enclosure>& v) {
@@ -32,8 +35,9 @@ nlohmann::json RegionJson(const proofs::MezaRegion& r) {
           {"eta", Number(r.eta)},
           {"epsilon", Number(r.epsilon)},
           {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
-          {"guaranteed_initial_error_deg", {{"per_joint_axis", List(r.q_tilde_axis * kDeg)},
-                                            {"all_joints_at_once", r.q_tilde_cube * kDeg}}},
+          {"guaranteed_initial_error_deg",
+           {{"per_joint_axis", List(r.q_tilde_axis * kDeg)},
+            {"all_joints_at_once", r.q_tilde_cube * kDeg}}},
           {"qd_axis", List(r.qd_axis)},
           {"omega_axis", List(r.omega_axis)},
           {"steps", steps}};
@@ -43,12 +47,18 @@ nlohmann::json FalsificationJson(const std::optional<proofs::FalsificationResult
   if (!f) return {{"samples", 0}, {"converged", 0}, {"counterexample", nullptr}};
   nlohmann::json ce = nullptr;
   if (const auto& c = f->counterexample)
-    ce = {{"kind", c->kind}, {"step", c->step}, {"state", List(c->state)},
-          {"value", Number(c->value)}, {"message", c->message}};
-  return {{"samples", f->samples}, {"converged", f->converged},
+    ce = {{"kind", c->kind},
+          {"step", c->step},
+          {"state", List(c->state)},
+          {"value", Number(c->value)},
+          {"message", c->message}};
+  return {{"samples", f->samples},
+          {"converged", f->converged},
           {"vdot_samples", f->vdot_samples},
           {"vdot_max_normalized", Number(f->vdot_max_normalized)},
-          {"counterexample", ce}, {"method", f->method}, {"seconds", f->seconds}};
+          {"counterexample", ce},
+          {"method", f->method},
+          {"seconds", f->seconds}};
 }
 
 // margin / |rhs|: how close an obligation that holds came to failing, comparable across
@@ -110,12 +120,13 @@ nlohmann::json ToJson(const CertifyRecord& record) {
   j["eta"] = nullptr;
   j["region_of_attraction"] = nullptr;
   if (const auto& m = c.theorem.meza) {
-    j["alpha"] = {{"lower", Number(m->alpha_sound.lower)},
-                  {"upper", Number(m->alpha_sound.upper)},
-                  {"chosen", Number(m->alpha)},
-                  {"choice", m->alpha_choice},
-                  {"literal", {{"lower", Number(m->alpha_literal.lower)},
-                               {"upper", Number(m->alpha_literal.upper)}}}};
+    j["alpha"] = {
+        {"lower", Number(m->alpha_sound.lower)},
+        {"upper", Number(m->alpha_sound.upper)},
+        {"chosen", Number(m->alpha)},
+        {"choice", m->alpha_choice},
+        {"literal",
+         {{"lower", Number(m->alpha_literal.lower)}, {"upper", Number(m->alpha_literal.upper)}}}};
     j["eta"] = Number(m->eta);
     j["epsilon"] = Number(m->epsilon);
   }

@@ -3,9 +3,8 @@
 /// The record of one `robocert certify` run as one value, and its JSON form (the `--json` file
 /// and DIR/record.json of `--report`). docs/ci-gate.md lists the keys a gate may rely on.
 
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"

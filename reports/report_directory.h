@@ -3,9 +3,8 @@
 /// A report on disk: DIR/report.html, DIR/report.md, DIR/record.json and each drawn plot as
 /// DIR/NAME.svg.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "reports/document.h"
 

@@ -87,9 +87,10 @@ PlotSpec AlphaPlot(const proofs::MezaResult& m) {
     data << "\n\n";
   }
   std::ostringstream script = DataStream();
-  script << "set xlabel 'α [1/s]'\nunset ytics\nset ytics ('sound (k_{iu})' 1, 'literal (k_{il})' 2)\n"
-         << "set yrange [0.4:2.6]\nset xrange [0:" << 1.1 * std::max(x_max, 1e-9) << "]\n"
-         << "set grid xtics\nset key top right\n";
+  script
+      << "set xlabel 'α [1/s]'\nunset ytics\nset ytics ('sound (k_{iu})' 1, 'literal (k_{il})' 2)\n"
+      << "set yrange [0.4:2.6]\nset xrange [0:" << 1.1 * std::max(x_max, 1e-9) << "]\n"
+      << "set grid xtics\nset key top right\n";
   if (std::isfinite(m.alpha))
     script << "set arrow from " << m.alpha << ", graph 0 to " << m.alpha
            << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
@@ -100,9 +101,10 @@ PlotSpec AlphaPlot(const proofs::MezaResult& m) {
             "title 'literal reading'";
   PlotSpec spec;
   spec.name = "alpha";
-  spec.caption = "Feasible α of Meza (11) as the intersection over joints, under the sound "
-                 "reading (largest k_i, which decides) and the literal one (k_il), with the "
-                 "chosen α (dashed) [1/s].";
+  spec.caption =
+      "Feasible α of Meza (11) as the intersection over joints, under the sound "
+      "reading (largest k_i, which decides) and the literal one (k_il), with the "
+      "chosen α (dashed) [1/s].";
   spec.height = 220;
   spec.data = {{"alpha.dat", data.str()}};
   spec.script = script.str();
@@ -164,8 +166,10 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
                  "are grid points inside the certified slice [deg].";
   spec.width = 640;
   spec.height = 520;
-  spec.data = {{"converged.dat", converged.str()}, {"diverged.dat", diverged.str()},
-               {"failed.dat", failed.str()},       {"outline.dat", outline.str()},
+  spec.data = {{"converged.dat", converged.str()},
+               {"diverged.dat", diverged.str()},
+               {"failed.dat", failed.str()},
+               {"outline.dat", outline.str()},
                {"inside.dat", inside.str()}};
   spec.script = script.str();
   return spec;
@@ -251,8 +255,7 @@ PlotSpec TorquesPlot(const analysis::SimulationTrace& trace) {
            << " title 'τ_" << n << "'";
     if (j < trace.effort_limit.size() && std::isfinite(trace.effort_limit[j]))
       script << ", " << trace.effort_limit[j] << " with lines dt 3 lc " << c << " title '±limit "
-             << n << "', " << -trace.effort_limit[j] << " with lines dt 3 lc " << c
-             << " notitle";
+             << n << "', " << -trace.effort_limit[j] << " with lines dt 3 lc " << c << " notitle";
   }
   PlotSpec spec;
   spec.name = "sim-torques";

@@ -7,9 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "tests/reports/report_support.h"
 
@@ -18,15 +17,21 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using testing::ReadFile;
+using ::testing::StartsWith;
 
 // The section titles in the order issue 6 lists the content.
-const std::vector<std::string> kSections = {
-    "Verdict",         "Robot",        "Controller and gains",
-    "Joint-space bounds", "Obligations", "α interval",
-    "Domain of attraction", "Domain-of-attraction slice", "Simulation of the task",
-    "Falsification",   "Reproducibility"};
+const std::vector<std::string> kSections = {"Verdict",
+                                            "Robot",
+                                            "Controller and gains",
+                                            "Joint-space bounds",
+                                            "Obligations",
+                                            "α interval",
+                                            "Domain of attraction",
+                                            "Domain-of-attraction slice",
+                                            "Simulation of the task",
+                                            "Falsification",
+                                            "Reproducibility"};
 
 // The plots of the Meza example: 3 tuners × 2 joints, α, the basin and the zoomed certified
 // slice, the simulation's three.
@@ -70,11 +75,28 @@ TEST(CertifyReport, MezaReportHasEverySectionParsesAndOpensWithTheVerdict) {
   EXPECT_THAT(first_line, HasSubstr("margin"));
 
   // The content the issue asks for, by the words a reader looks for.
-  for (const char* phrase :
-       {"cicese-2dof", "model hash", "fuzzy-pid", "k_c (Coriolis)", "(11)", "sound", "literal",
-        "chosen α = 2", "η = ", "Level c = ", "guaranteed initial error", "11 × 11 grid",
-        "horizon 2 s", "Certified slice (starts: omega-zero)", "Every certified grid point converged", "max|τ| [N·m]", "sampled starts converged", "No counterexample",
-        "git commit", "config hash", "command line: robocert certify", "date (UTC): "}) {
+  for (const char* phrase : {"cicese-2dof",
+                             "model hash",
+                             "fuzzy-pid",
+                             "k_c (Coriolis)",
+                             "(11)",
+                             "sound",
+                             "literal",
+                             "chosen α = 2",
+                             "η = ",
+                             "Level c = ",
+                             "guaranteed initial error",
+                             "11 × 11 grid",
+                             "horizon 2 s",
+                             "Certified slice (starts: omega-zero)",
+                             "Every certified grid point converged",
+                             "max|τ| [N·m]",
+                             "sampled starts converged",
+                             "No counterexample",
+                             "git commit",
+                             "config hash",
+                             "command line: robocert certify",
+                             "date (UTC): "}) {
     EXPECT_NE(html.find(phrase), std::string::npos) << "report.html lacks: " << phrase;
   }
 
@@ -109,7 +131,8 @@ TEST(CertifyReport, RejectedReportOpensWithTheFailingObligationAndItsNegativeMar
   const auto report = dir / "report";
   // tests/data/certify/pid-kp-below-gravity.yaml: k_p1 = 40.1 N·m/rad below a + 2b = 42.1.
   const auto run = testing::CertifyWithReport(
-      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/pid-kp-below-gravity.yaml", report, 3);
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/pid-kp-below-gravity.yaml", report,
+      3);
   ASSERT_EQ(run.exit_code, 1) << run.out << run.err;
   const std::string md = ReadFile(report / "report.md");
   const std::string first_line = md.substr(0, md.find('\n'));
@@ -122,8 +145,8 @@ TEST(CertifyReport, RejectedReportOpensWithTheFailingObligationAndItsNegativeMar
 TEST(CertifyReport, WithoutGnuplotTheReportStillRendersAndSaysWhichPlotsAreAbsent) {
   const auto dir = testing::ScratchDirectory("certify_report_nognuplot");
   const auto report = dir / "report";
-  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report,
-                                              3, "--gnuplot /nonexistent/gnuplot");
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report, 3,
+                                              "--gnuplot /nonexistent/gnuplot");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   const std::string html = ReadFile(report / "report.html");
   const std::string md = ReadFile(report / "report.md");
@@ -140,8 +163,8 @@ TEST(CertifyReport, WithoutGnuplotTheReportStillRendersAndSaysWhichPlotsAreAbsen
 TEST(CertifyReport, GnuplotThatFailsIsReportedWithItsExitCode) {
   const auto dir = testing::ScratchDirectory("certify_report_badgnuplot");
   const auto report = dir / "report";
-  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report,
-                                              3, "--gnuplot /bin/false");
+  const auto run =
+      testing::CertifyWithReport(testing::QuickMezaConfig(dir), report, 3, "--gnuplot /bin/false");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_THAT(ReadFile(report / "report.md"), HasSubstr("failed with exit code 1"));
 }

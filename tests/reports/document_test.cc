@@ -12,12 +12,14 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 Document Sample() {
-  PlotResult drawn{"drawn", "a drawn plot", std::string("<?xml version=\"1.0\"?>\n<svg id='a'/>"), ""};
+  PlotResult drawn{"drawn", "a drawn plot", std::string("<?xml version=\"1.0\"?>\n<svg id='a'/>"),
+                   ""};
   PlotResult absent{"absent", "an absent plot", std::nullopt, "gnuplot not found"};
-  return {"t", "REJECTED — (10) joint 1 fails, margin -1.9",
+  return {"t",
+          "REJECTED — (10) joint 1 fails, margin -1.9",
           {{"Obligations",
-            {Paragraph{"k < 3 & x > 2"}, Table{{"a", "b|c"}, {{"1", "x|y"}}},
-             BulletList{{"one"}}, Figure{drawn}, Figure{absent}}}}};
+            {Paragraph{"k < 3 & x > 2"}, Table{{"a", "b|c"}, {{"1", "x|y"}}}, BulletList{{"one"}},
+             Figure{drawn}, Figure{absent}}}}};
 }
 
 TEST(Document, MarkdownOpensWithTheHeadlineAndEscapesTableBars) {

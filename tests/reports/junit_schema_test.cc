@@ -13,7 +13,8 @@ namespace {
 using ::testing::HasSubstr;
 using testing::ReadFile;
 
-const std::string kSchema = std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/reports/junit-common.xsd";
+const std::string kSchema =
+    std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/reports/junit-common.xsd";
 
 // Certifies `config`, checks the exit code, validates the JUnit file, returns its text.
 std::string ValidJUnit(const std::string& config, int expected_exit) {
@@ -46,9 +47,8 @@ TEST(JUnitSchema, InconclusiveRunValidatesWithAnError) {
 // The schema is not vacuous: a testcase without its classname, or with two outcomes, is refused.
 TEST(JUnitSchema, SchemaRejectsMalformedJUnit) {
   const auto dir = testing::ScratchDirectory("junit_schema_bad");
-  for (const std::string body :
-       {std::string("<testcase name=\"a\"/>"),
-        std::string("<testcase name=\"a\" classname=\"c\"><failure/><error/></testcase>")}) {
+  for (const char* body : {"<testcase name=\"a\"/>",
+                           "<testcase name=\"a\" classname=\"c\"><failure/><error/></testcase>"}) {
     const auto file = dir / "bad.xml";
     std::ofstream(file) << "<testsuites><testsuite name=\"s\" tests=\"1\" failures=\"0\" "
                            "errors=\"0\">"

@@ -52,7 +52,8 @@ inline PngImage DecodePng(const std::string& bytes) {
     if (type == "IHDR") {
       image.width = static_cast<int>(BigEndian(data, 0));
       image.height = static_cast<int>(BigEndian(data, 4));
-      const int depth = static_cast<std::uint8_t>(data[8]), color = static_cast<std::uint8_t>(data[9]);
+      const int depth = static_cast<std::uint8_t>(data[8]),
+                color = static_cast<std::uint8_t>(data[9]);
       if (depth != 8 || data[12] != 0) throw std::runtime_error("only 8-bit non-interlaced PNG");
       channels = color == 0 ? 1 : color == 2 ? 3 : color == 4 ? 2 : color == 6 ? 4 : 0;
       if (channels == 0) throw std::runtime_error("palette PNG not supported");
@@ -79,7 +80,7 @@ inline PngImage DecodePng(const std::string& bytes) {
       const int a = x >= static_cast<std::size_t>(channels) ? row[x - channels] : 0;
       const int b = previous[x];
       const int c = x >= static_cast<std::size_t>(channels) ? previous[x - channels] : 0;
-      const int predictor = filter == 0 ? 0
+      const int predictor = filter == 0   ? 0
                             : filter == 1 ? a
                             : filter == 2 ? b
                             : filter == 3 ? (a + b) / 2

@@ -27,13 +27,13 @@ bool BrowserTestSkipped() {
 }
 
 // Fails (or skips, when asked to) unless chromium is on PATH.
-#define REQUIRE_CHROMIUM()                                                                    \
-  do {                                                                                        \
-    if (testing::Shell("command -v chromium").exit_code != 0) {                               \
-      if (BrowserTestSkipped()) GTEST_SKIP() << "ROBOCERT_SKIP_BROWSER_TEST=1";               \
+#define REQUIRE_CHROMIUM()                                                                     \
+  do {                                                                                         \
+    if (testing::Shell("command -v chromium").exit_code != 0) {                                \
+      if (BrowserTestSkipped()) GTEST_SKIP() << "ROBOCERT_SKIP_BROWSER_TEST=1";                \
       FAIL() << "chromium not found: install the Debian package 'chromium' (scripts/setup.sh " \
-                "does), or set ROBOCERT_SKIP_BROWSER_TEST=1 to skip this test";               \
-    }                                                                                         \
+                "does), or set ROBOCERT_SKIP_BROWSER_TEST=1 to skip this test";                \
+    }                                                                                          \
   } while (false)
 
 struct BrowserRun {
@@ -106,7 +106,6 @@ TEST(ReportBrowser, MezaReportRendersWithInkAndNoConsoleMessages) {
   EXPECT_GT(DistinctColours(image), 50u);
   EXPECT_GT(InkFraction(image), 0.02);
   EXPECT_THAT(ConsoleLines(shot.log), ::testing::IsEmpty()) << shot.log;
-
 }
 
 // The checks above can fail: a page that shows nothing and logs errors is caught on both counts.

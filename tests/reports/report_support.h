@@ -45,8 +45,8 @@ inline CliResult CertifyWithReport(const std::filesystem::path& config,
 
 /// Runs a shell command, returning its exit code and its stdout and stderr together.
 inline CliResult Shell(const std::string& command) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("robocert_shell_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("robocert_shell_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const int status = std::system((command + " >'" + (dir / "out").string() + "' 2>&1").c_str());
   CliResult result;
