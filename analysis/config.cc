@@ -180,8 +180,8 @@ MetricsOptions ReadMetrics(const YamlField& s, double rad_per, const std::string
 }
 
 CertifyOptions ReadCertify(const YamlField& s, double rad_per, const std::string& angle) {
-  s.ExpectMap({"alpha", "kv_rho_share", "samples", "vdot_samples", "horizon", "initial_error",
-               "rel_gap", "time_limit"});
+  s.ExpectMap({"alpha", "kv_rho_share", "samples", "vdot_samples", "horizon",
+               "first_horizon", "convergence_ratio", "initial_error", "rel_gap", "time_limit"});
   CertifyOptions o;
   if (auto f = s.Optional("alpha")) o.alpha = ReadNonNegative(*f, "α in 1/s, > 0", true);
   if (auto f = s.Optional("kv_rho_share")) {
@@ -196,6 +196,14 @@ CertifyOptions ReadCertify(const YamlField& s, double rad_per, const std::string
     o.vdot_samples = static_cast<int>(controllers::ReadInteger(*f, 0, 10000000, "a sample count"));
   }
   if (auto f = s.Optional("horizon")) o.horizon = ReadNonNegative(*f, "a time in s", true);
+  if (auto f = s.Optional("first_horizon")) {
+    o.first_horizon = ReadNonNegative(*f, "a time in s", true);
+  }
+  if (auto f = s.Optional("convergence_ratio")) {
+    o.convergence_ratio = f->Number("a ratio in (0, 1)");
+    if (!(o.convergence_ratio > 0.0 && o.convergence_ratio < 1.0))
+      f->Fail("a ratio in (0, 1)", std::to_string(o.convergence_ratio));
+  }
   if (auto f = s.Optional("initial_error")) {
     o.initial_error = ReadNonNegative(*f, "an angle in " + angle, true) * rad_per;
   }

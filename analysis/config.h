@@ -23,7 +23,18 @@ struct CertifyOptions {
   double kv_rho_share{0.01};  ///< share θ of the slack of (12) given to K_vρ (0 < θ < 1)
   int samples{256};           ///< falsification: simulated initial states
   int vdot_samples{4096};     ///< falsification: states where V̇ is evaluated
-  double horizon{20.0};       ///< falsification: simulated time per start [s]
+  /// Falsification: longest simulated time per start [s]. Runs are simulated for
+  /// first_horizon, then again from their start for 4× longer until they converge or reach
+  /// the horizon (the PD steady-state bound always uses the horizon).
+  double horizon{20.0};
+  double first_horizon{2.0};  ///< falsification: the first simulated stretch [s]
+  /// Falsification: a start converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ at the end T of
+  /// a stretch (PD family: x = (q̃, q̇)), with V non-increasing on [0, T]. 0.5 because the
+  /// slowest mode of the Meza example, the integral's, decays with τ ≈ 20 s: a start that lies
+  /// along it reaches e⁻¹ ≈ 0.37 within the 20 s horizon, so 0.5 passes a correct loop (the
+  /// worst of the 256 starts ends at 0.29) and fails one that does not decay at that rate. A
+  /// shorter horizon needs a larger ratio.
+  double convergence_ratio{0.5};
   double initial_error{1.5707963267948966};  ///< PD family: initial errors in [−b, b] [rad]
   double rel_gap{1e-3};       ///< bounds: target relative gap
   double time_limit{60.0};    ///< bounds: time budget [s]

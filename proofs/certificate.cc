@@ -59,6 +59,8 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
   falsify.samples = config.certify.samples;
   falsify.vdot_samples = config.certify.vdot_samples;
   falsify.horizon = config.certify.horizon;
+  falsify.first_horizon = config.certify.first_horizon;
+  falsify.convergence_ratio = config.certify.convergence_ratio;
   falsify.pd_error_box = config.certify.initial_error;
   const std::vector<Eigen::VectorXd>& setpoints = config.task.setpoints;
   if (theorem.kind == TheoremKind::kMeza) {

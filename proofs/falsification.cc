@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 
+#include <tbb/parallel_for.h>
+
 #include "analysis/low_discrepancy.h"
 #include "analysis/simulator.h"
 #include "analysis/started_controller.h"
@@ -16,12 +18,13 @@ namespace robocert::proofs {
 namespace {
 
 // The ideal loop of the theorems: continuous time, exact velocities, no saturation, no
-// friction, the plant equal to the robot.
-analysis::SimulatorOptions IdealLoop(int n, double horizon) {
+// friction, the plant equal to the robot, its trace every `output_period` seconds (the dense
+// output of the integrator: the spacing costs recording, not accuracy).
+analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   analysis::SimulatorOptions o;
   o.control_period = 0.0;
   o.saturation = false;
-  o.output_period = std::min(1e-3, horizon / 100.0);
+  o.output_period = output_period;
   o.viscous_friction = Eigen::VectorXd::Zero(n);
   o.coulomb_friction = Eigen::VectorXd::Zero(n);
   return o;
@@ -40,12 +43,49 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// run(k) for k = 0..count−1 on TBB's threads, stored by index.
+template <typename Run>
+std::vector<std::optional<Counterexample>> InParallel(int count, const Run& run) {
+  std::vector<std::optional<Counterexample>> outcomes(std::max(0, count));
+  tbb::parallel_for(0, std::max(0, count), [&](int k) { outcomes[k] = run(k); });
+  return outcomes;
+}
+
+// attempt(h) for h = first_horizon, 4·first_horizon, … up to horizon, until a run does not end
+// "not converged": a start that converges early is not simulated for the whole horizon (on the
+// Meza example 90 % of the starts reach the ratio within 0.3 s; the slowest, dominated by the
+// integral mode, need about 10 s). V is checked on every simulated stretch.
+template <typename Attempt>
+std::optional<Counterexample> WithGrowingHorizon(const FalsificationOptions& options,
+                                                 const Attempt& attempt) {
+  double horizon = std::min(options.first_horizon, options.horizon);
+  for (;;) {
+    std::optional<Counterexample> c = attempt(horizon);
+    if (!c || c->kind != "not converged" || horizon >= options.horizon) return c;
+    horizon = std::min(4.0 * horizon, options.horizon);
+  }
+}
+
+// The counts a sequential loop stopping at the first counterexample would give.
+void TallyInOrder(const std::vector<std::optional<Counterexample>>& outcomes,
+                  FalsificationResult* result) {
+  for (const auto& outcome : outcomes) {
+    ++result->samples;
+    if (outcome) {
+      result->counterexample = outcome;
+      return;
+    }
+    ++result->converged;
+  }
+}
+
 // Simulates one Meza start x0 = (q̃, q̇, ω) about q_d and checks convergence and V.
 std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
                                       const controllers::Controller& controller,
                                       const models::RobotModel<double>& robot,
                                       const Eigen::VectorXd& q_d, const Eigen::VectorXd& x0,
-                                      int step, const FalsificationOptions& options) {
+                                      int step, double horizon,
+                                      const FalsificationOptions& options) {
   const int n = robot.dof();
   const double alpha = law.alpha;
   const Eigen::VectorXd q_tilde0 = x0.head(n), omega0 = x0.tail(n);
@@ -59,21 +99,29 @@ std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& 
     z0 = integral0;
   }
   const analysis::StartedController started(controller, z0);
-  analysis::Task task = analysis::SetpointTask(q_d, options.horizon, q_d - q_tilde0);
+  analysis::Task task = analysis::SetpointTask(q_d, horizon, q_d - q_tilde0);
   task.qd0 = x0.segment(n, n);
-  const analysis::SimulationTrace trace =
-      analysis::Simulate(robot, started, task, IdealLoop(n, options.horizon));
-  // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule on the trace.
+  // The trace every 5 ms (and at least 400 samples): the integral below is exact to O(h⁴).
+  const analysis::SimulationTrace trace = analysis::Simulate(
+      robot, started, task, IdealLoop(n, std::min(5e-3, horizon / 400.0)));
+  // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule with its end
+  // correction (Euler–Maclaurin, exact for cubics), h²/12 (f'(a) − f'(b)) with f' = dq̃/dt = −q̇
+  // exact on the trace: its error is O(h⁴). On the Meza example the largest rise of V between
+  // checks is 4e-11 V(0) at 5 ms (integration and quadrature noise), far under v_tolerance.
   const int samples = trace.samples();
   const int stride = std::max(1, samples / 400);
   Eigen::VectorXd running = Eigen::VectorXd::Zero(n);
   const double v0 = loop.V(x0);
   double v_previous = v0;
   Eigen::VectorXd x(3 * n);
-  Eigen::VectorXd q_tilde_previous = q_tilde0;
+  Eigen::VectorXd q_tilde_previous = q_tilde0, q_tilde(n);
   for (int k = 0; k < samples; ++k) {
-    const Eigen::VectorXd q_tilde = q_d - trace.q.col(k);
-    if (k > 0) running += 0.5 * (trace.t[k] - trace.t[k - 1]) * (q_tilde + q_tilde_previous);
+    q_tilde = q_d - trace.q.col(k);
+    if (k > 0) {
+      const double h = trace.t[k] - trace.t[k - 1];
+      running += 0.5 * h * (q_tilde + q_tilde_previous) +
+                 h * h / 12.0 * (trace.qd.col(k) - trace.qd.col(k - 1));
+    }
     q_tilde_previous = q_tilde;
     if (k % stride != 0 && k != samples - 1) continue;
     x << q_tilde, trace.qd.col(k), omega0 + alpha * running + q_tilde - q_tilde0;
@@ -89,7 +137,7 @@ std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& 
   if (!(ratio <= options.convergence_ratio)) {
     return Counterexample{"not converged", step, x0, ratio,
                           "‖x(T)‖/‖x(0)‖ = " + std::to_string(ratio) + " after " +
-                              std::to_string(options.horizon) + " s"};
+                              std::to_string(horizon) + " s"};
   }
   return std::nullopt;
 }
@@ -129,11 +177,15 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
   const Eigen::LLT<Eigen::MatrixXd> llt(region.lower_form);
   const Eigen::MatrixXd to_ellipsoid =
       llt.matrixU().solve(Eigen::MatrixXd::Identity(3 * n, 3 * n)) * std::sqrt(2.0 * region.level);
-  int halton = 1;
   const int steps = static_cast<int>(setpoints.size());
-  for (int k = 0; k < options.samples && !result.counterexample; ++k) {
-    const int step = k % steps;
-    const MezaClosedLoop loop(law, robot, setpoints[step]);
+  std::vector<MezaClosedLoop> loops;
+  for (const Eigen::VectorXd& q_d : setpoints) loops.emplace_back(law, robot, q_d);
+  // The starts in order (the Halton walk is sequential and cheap), then the runs in parallel,
+  // each stored by its index: the result does not depend on the number of threads.
+  std::vector<Eigen::VectorXd> starts(std::max(0, options.samples));
+  int halton = 1;
+  for (int k = 0; k < options.samples; ++k) {
+    const MezaClosedLoop& loop = loops[k % steps];
     Eigen::VectorXd x0 = to_ellipsoid * BallPoint(&halton, 3 * n);
     double lo = 0.0, hi = 1.0;
     if (loop.V(x0) > region.level) {  // bisection on the ray for a point with V ≤ c
@@ -143,32 +195,43 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
       }
       x0 *= lo;
     }
-    ++result.samples;
-    if (auto c = RunMeza(law, loop, *controller, robot, setpoints[step], x0, step, options)) {
-      result.counterexample = c;
-    } else {
-      ++result.converged;
-    }
+    starts[k] = std::move(x0);
   }
+  const std::vector<std::optional<Counterexample>> outcomes =
+      InParallel(options.samples, [&](int k) {
+        const int step = k % steps;
+        return WithGrowingHorizon(options, [&](double horizon) {
+          return RunMeza(law, loops[step], *controller, robot, setpoints[step], starts[k], step,
+                         horizon, options);
+        });
+      });
+  TallyInOrder(outcomes, &result);
   // V̇ search on D ∩ N for each set-point.
   result.vdot_max_normalized = -std::numeric_limits<double>::infinity();
   const double eta = region.eta, epsilon = std::min(region.epsilon, region.eta);
   for (int step = 0; step < steps && !result.counterexample; ++step) {
-    const MezaClosedLoop loop(law, robot, setpoints[step]);
-    std::vector<std::pair<double, Eigen::VectorXd>> best;
-    int index = 1, omega_index = 7919;
+    const MezaClosedLoop& loop = loops[step];
+    // The sample points in order, V̇ at them in parallel (stored by index), then the 8 best
+    // refined in parallel and judged in order: the same result for any number of threads.
     const int per_step = std::max(1, options.vdot_samples / steps);
+    std::vector<std::pair<double, Eigen::VectorXd>> best(per_step);
+    int index = 1, omega_index = 7919;
     for (int k = 0; k < per_step; ++k) {
       Eigen::VectorXd x(3 * n);
       x.head(2 * n) = eta * BallPoint(&index, 2 * n);
       x.tail(n) = epsilon * BallPoint(&omega_index, n);
-      x = IntoDomain(x, n, eta, epsilon);
-      best.emplace_back(NormalizedVDot(loop, x, n), x);
-      ++result.vdot_samples;
+      best[k].second = IntoDomain(x, n, eta, epsilon);
     }
-    std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    tbb::parallel_for(0, per_step, [&](int k) {
+      best[k].first = NormalizedVDot(loop, best[k].second, n);
+    });
+    result.vdot_samples += per_step;
+    std::stable_sort(best.begin(), best.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
     best.resize(std::min<size_t>(best.size(), 8));
-    for (auto& [value, x] : best) {  // pattern search: ± steps along each coordinate
+    std::vector<int> evaluations(best.size(), 0);
+    tbb::parallel_for(0, static_cast<int>(best.size()), [&](int b) {
+      auto& [value, x] = best[b];  // pattern search: ± steps along each coordinate
       double h = 0.05 * eta;
       for (int it = 0; it < 60 && h > 1e-6 * eta; ++it) {
         bool improved = false;
@@ -178,7 +241,7 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
             y[j] += sign * (j >= 2 * n ? std::min(h, epsilon) : h);
             y = IntoDomain(y, n, eta, epsilon);
             const double v = NormalizedVDot(loop, y, n);
-            ++result.vdot_samples;
+            ++evaluations[b];
             if (v > value) {
               value = v;
               x = y;
@@ -188,6 +251,10 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
         }
         if (!improved) h *= 0.5;
       }
+    });
+    for (size_t b = 0; b < best.size(); ++b) {
+      const auto& [value, x] = best[b];
+      result.vdot_samples += evaluations[b];
       result.vdot_max_normalized = std::max(result.vdot_max_normalized, value);
       // Positive beyond the difference noise (relative 1e-6 of V per unit of the field's rate).
       const double vdot = loop.VDot(x);
@@ -232,15 +299,15 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     return u;
   };
   const int steps = static_cast<int>(setpoints.size());
-  for (int k = 0; k < options.samples && !result.counterexample; ++k) {
+  // No integral to reconstruct: 400 trace samples are enough for the V and end checks.
+  const auto attempt = [&](int k, double horizon) -> std::optional<Counterexample> {
     const int step = k % steps;
     const Eigen::VectorXd& q_d = setpoints[step];
     const Eigen::VectorXd e0 =
         options.pd_error_box * (2.0 * analysis::HaltonPoint(k + 1, n).array() - 1.0).matrix();
-    const analysis::Task task = analysis::SetpointTask(q_d, options.horizon, q_d - e0);
-    const analysis::SimulationTrace trace =
-        analysis::Simulate(robot, *controller, task, IdealLoop(n, options.horizon));
-    ++result.samples;
+    const analysis::Task task = analysis::SetpointTask(q_d, horizon, q_d - e0);
+    const analysis::SimulatorOptions ideal = IdealLoop(n, horizon / 400.0);
+    const analysis::SimulationTrace trace = analysis::Simulate(robot, *controller, task, ideal);
     Eigen::VectorXd x0(2 * n);
     x0 << e0, Eigen::VectorXd::Zero(n);
     const int last = trace.samples() - 1;
@@ -248,31 +315,36 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     if (lyapunov) {
       const double v0 = potential(e0);
       double v_previous = v0;
-      const int stride = std::max(1, trace.samples() / 400);
-      for (int j = 0; j <= last && !result.counterexample; j += stride) {
+      for (int j = 0; j <= last; ++j) {
         const Eigen::VectorXd q = trace.q.col(j), qd = trace.qd.col(j);
         const double v = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + potential(q_d - q);
         if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12))
-          result.counterexample = Counterexample{"V increased", step, x0, v - v_previous,
-                                                 "V rose at t = " + std::to_string(trace.t[j]) + " s"};
+          return Counterexample{"V increased", step, x0, v - v_previous,
+                                "V rose at t = " + std::to_string(trace.t[j]) + " s"};
         v_previous = std::min(v, v_previous);
       }
       Eigen::VectorXd x_end(2 * n);
       x_end << e_end, trace.qd.col(last);
       const double ratio = x_end.norm() / std::max(x0.norm(), 1e-300);
-      if (!result.counterexample && !(ratio <= options.convergence_ratio))
-        result.counterexample = Counterexample{"not converged", step, x0, ratio,
-                                               "‖(q̃, q̇)(T)‖/‖q̃(0)‖ = " + std::to_string(ratio)};
+      if (!(ratio <= options.convergence_ratio))
+        return Counterexample{"not converged", step, x0, ratio,
+                              "‖(q̃, q̇)(T)‖/‖q̃(0)‖ = " + std::to_string(ratio)};
     } else if (theorem.pd && theorem.pd->steady_state_error_bound) {
       const Eigen::VectorXd& bound = *theorem.pd->steady_state_error_bound;
-      for (int i = 0; i < n && !result.counterexample; ++i) {
+      for (int i = 0; i < n; ++i) {
         if (std::abs(e_end[i]) > bound[i] * (1.0 + 1e-6) + 1e-9)
-          result.counterexample = Counterexample{"error above the bound", step, x0, std::abs(e_end[i]),
-                                                 "the final error exceeds the steady-state bound"};
+          return Counterexample{"error above the bound", step, x0, std::abs(e_end[i]),
+                                "the final error exceeds the steady-state bound"};
       }
     }
-    if (!result.counterexample) ++result.converged;
-  }
+    return std::nullopt;
+  };
+  // The steady-state bound is a statement about t → ∞: its runs use the whole horizon.
+  const auto run = [&](int k) {
+    if (!lyapunov) return attempt(k, options.horizon);
+    return WithGrowingHorizon(options, [&](double horizon) { return attempt(k, horizon); });
+  };
+  TallyInOrder(InParallel(options.samples, run), &result);
   result.seconds = Seconds(start);
   return result;
 }

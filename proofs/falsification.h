@@ -25,9 +25,13 @@ namespace robocert::proofs {
 struct FalsificationOptions {
   int samples{256};          ///< simulated initial states (low-discrepancy), split over set-points
   int vdot_samples{4096};    ///< states where V̇ is evaluated (Meza only)
-  double horizon{20.0};      ///< simulated time per sample [s]
-  /// A run converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ (PD family: in (q̃, q̇)). The
-  /// integral mode of the Meza example decays with a time constant near 20 s, hence 0.5.
+  /// Longest simulated time per sample [s]. A run is first simulated for first_horizon; one
+  /// that has not converged by then is simulated again from its start for 4× longer, up to
+  /// `horizon` (not for the PD steady-state bound, which always uses `horizon`).
+  double horizon{20.0};
+  double first_horizon{2.0};  ///< [s], see `horizon`
+  /// A run converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ at the end T of a simulated
+  /// stretch (PD family: in (q̃, q̇)) with V non-increasing on [0, T]; see CertifyOptions.
   double convergence_ratio{0.5};
   /// V may rise by this fraction of V(0) between samples (integrator and quadrature error).
   double v_tolerance{1e-6};

@@ -208,13 +208,15 @@ MezaClosedLoop::MezaClosedLoop(const MezaLaw& law, const models::RobotModel<doub
     j.viscous_friction = 0.0;
     j.coulomb_friction = 0.0;
   }
+  for (const MezaJointLaw& joint : law_.joints) {
+    kp_.emplace_back(joint.kp);
+    kv_.emplace_back(joint.kv);
+    ki_.emplace_back(joint.ki);
+  }
   g_d_ = law_.gravity_scale * models::Gravity(robot_, q_d_);
   U_d_ = law_.gravity_scale * models::PotentialEnergy(robot_, q_d_);
   s_.resize(n_);
-  for (int i = 0; i < n_; ++i) {
-    const controllers::FuzzyTuner ki(law_.joints[i].ki);
-    s_[i] = law_.alpha * g_d_[i] / ki.Gain(0.0);
-  }
+  for (int i = 0; i < n_; ++i) s_[i] = law_.alpha * g_d_[i] / ki_[i].Gain(0.0);
 }
 
 double MezaClosedLoop::V(const Eigen::VectorXd& x) const {
@@ -223,11 +225,10 @@ double MezaClosedLoop::V(const Eigen::VectorXd& x) const {
   const double alpha = law_.alpha;
   double v = 0.0;
   for (int i = 0; i < n_; ++i) {
-    const controllers::FuzzyTuner kp(law_.joints[i].kp), kv(law_.joints[i].kv), ki(law_.joints[i].ki);
-    const double kappa = ki.Gain(0.0) / alpha;  // Assumption 2's K'_il
-    v += TunerMoment(kp, q_tilde[i]) - 0.5 * kappa * q_tilde[i] * q_tilde[i];
-    v += alpha * TunerMoment(kv, q_tilde[i]);
-    v += TunerMoment(ki, omega[i]) / alpha;
+    const double kappa = ki_[i].Gain(0.0) / alpha;  // Assumption 2's K'_il
+    v += TunerMoment(kp_[i], q_tilde[i]) - 0.5 * kappa * q_tilde[i] * q_tilde[i];
+    v += alpha * TunerMoment(kv_[i], q_tilde[i]);
+    v += TunerMoment(ki_[i], omega[i]) / alpha;
   }
   v += law_.gravity_scale * models::PotentialEnergy(robot_, q) - U_d_ + g_d_.dot(q_tilde);
   const Eigen::MatrixXd M = models::Inertia(robot_, q);
@@ -240,9 +241,9 @@ Eigen::VectorXd MezaClosedLoop::Field(const Eigen::VectorXd& x) const {
   const Eigen::VectorXd q = q_d_ - q_tilde;
   Eigen::VectorXd tau(n_);
   for (int i = 0; i < n_; ++i) {
-    const controllers::FuzzyTuner kp(law_.joints[i].kp), kv(law_.joints[i].kv), ki(law_.joints[i].ki);
     const double integral = (omega[i] + s_[i] - q_tilde[i]) / law_.alpha;
-    tau[i] = kp.Gain(q_tilde[i]) * q_tilde[i] - kv.Gain(q_tilde[i]) * qd[i] + ki.Gain(omega[i]) * integral;
+    tau[i] = kp_[i].Gain(q_tilde[i]) * q_tilde[i] - kv_[i].Gain(q_tilde[i]) * qd[i] +
+             ki_[i].Gain(omega[i]) * integral;
   }
   const Eigen::MatrixXd M = models::Inertia(robot_, q);
   const Eigen::VectorXd rhs =

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "analysis/joint_space_bounds.h"
+#include "controllers/fuzzy_tuner.h"
 #include "models/robot_model.h"
 #include "proofs/controller_theorems.h"
 
@@ -79,6 +80,7 @@ class MezaClosedLoop {
 
  private:
   MezaLaw law_;
+  std::vector<controllers::FuzzyTuner> kp_, kv_, ki_;  // per joint, built once
   models::RobotModel<double> robot_;  // friction removed
   Eigen::VectorXd q_d_, s_;
   double U_d_{0.0};

@@ -114,6 +114,38 @@ TEST(Config, BadConfigsThrowInputErrorNamingTheKey) {
               HasSubstr("controller.kv: expected a list of 2"));
 }
 
+// The certify: section in SI, with the defaults of CertifyOptions where a key is absent.
+TEST(Config, CertifySectionReadsEveryKeyInSI) {
+  const Config defaults = ParseConfig(kMeza, "test.yaml");
+  EXPECT_EQ(defaults.certify.horizon, 20.0);
+  EXPECT_EQ(defaults.certify.first_horizon, 2.0);
+  EXPECT_EQ(defaults.certify.convergence_ratio, 0.5);
+  const Config c = ParseConfig(kMeza + "certify: {alpha: 1.5, samples: 16, vdot_samples: 32, "
+                                       "horizon: 12, first_horizon: 1, convergence_ratio: 0.3, "
+                                       "initial_error: 45, rel_gap: 0.01, time_limit: 5}\n",
+                               "test.yaml");
+  EXPECT_EQ(*c.certify.alpha, 1.5);
+  EXPECT_EQ(c.certify.samples, 16);
+  EXPECT_EQ(c.certify.vdot_samples, 32);
+  EXPECT_EQ(c.certify.horizon, 12.0);
+  EXPECT_EQ(c.certify.first_horizon, 1.0);
+  EXPECT_EQ(c.certify.convergence_ratio, 0.3);
+  EXPECT_DOUBLE_EQ(c.certify.initial_error, std::numbers::pi / 4);  // 45° in rad
+  EXPECT_EQ(c.certify.rel_gap, 0.01);
+  EXPECT_EQ(c.certify.time_limit, 5.0);
+}
+
+TEST(Config, BadCertifyValuesNameTheKey) {
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {convergence_ratio: 1.5}\n"),
+              HasSubstr("test.yaml: certify.convergence_ratio"));
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {convergence_ratio: 0}\n"),
+              HasSubstr("certify.convergence_ratio"));
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {first_horizon: -1}\n"),
+              HasSubstr("test.yaml: certify.first_horizon"));
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {horizon: 0}\n"), HasSubstr("certify.horizon"));
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {horizn: 3}\n"), HasSubstr("certify.horizn"));
+}
+
 // The CLI's exit code and stderr for a config text.
 std::pair<int, std::string> RunCli(const std::string& text, const std::string& extra = "") {
   const std::string dir = ::testing::TempDir();
