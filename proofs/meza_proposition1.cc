@@ -162,7 +162,10 @@ void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBou
                          const MezaOptions& options, double alpha, MezaResult& result) {
   // K_vρ,i = α m_i + θ (k_vl,i − α m_i) with m_i the sound (upper) side of Σ_j max|M_ij|, so
   // that (12) holds whenever the upper side of (11) does; K_vσ,i = k_vl,i − K_vρ,i enters (14).
-  double kv_sigma_min = kInfinity;
+  // kv_sigma_best: the largest K_vσ,i any m_i in its enclosure could allow, (1 − θ)(k_vl,i −
+  // α m_i) at the attained (lower) side m_i, rounded up: when even that is 0, (14) fails; when
+  // only the sound side gives 0, loose bounds leave (14) inconclusive, not failed.
+  double kv_sigma_min = kInfinity, kv_sigma_best = kInfinity;
   for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
     const double kv = gains[i].kv.lower;
     double kv_rho = kv;
@@ -177,6 +180,9 @@ void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBou
         kv_sigma = (Interval(kv) - Interval(kv_rho)).lower();
         if (kv_sigma < 0.0) kv_sigma = 0.0;
       }
+      const Interval best = (Interval(1.0) - Interval(options.kv_rho_share)) *
+                            (Interval(kv) - Interval(alpha) * Interval(bounds.inertia_row_sum[i].lower));
+      kv_sigma_best = std::min(kv_sigma_best, std::max(0.0, best.upper()));
     }
     Obligation o;
     o.id = "meza.condition_12";
@@ -193,13 +199,18 @@ void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBou
   // (14), left side: η < λ_m{K_vσl} / (k_c α) (the printed K_vρ is K_vσ, see MezaOptions); its
   // right side is the lower side of (11).
   const Interval eta = Interval(kv_sigma_min) / (Of(bounds.coriolis_constant) * Interval(alpha));
+  const double eta_best =  // the largest η the enclosures allow
+      bounds.coriolis_constant.lower > 0.0
+          ? (Interval(kv_sigma_best) / (Interval(bounds.coriolis_constant.lower) * Interval(alpha)))
+                .upper()
+          : kInfinity;
   Obligation o;
   o.id = "meza.condition_14";
   o.equation = "(14)";
   o.statement = "the ball D of radius η < λ_m{K_vσl} / (k_c α) is not empty";
-  o.lhs = ToRange(eta);
+  o.lhs = {eta.lower(), std::max(eta.upper(), eta_best)};
   o.rhs = Exactly(0.0);
-  o.uses = {"coriolis_constant"};
+  o.uses = {"coriolis_constant", "inertia_row_sum"};
   result.obligations.push_back(Decide(o));
   result.eta = std::max(0.0, eta.lower());
   result.kv_sigma_min = kv_sigma_min;

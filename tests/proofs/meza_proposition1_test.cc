@@ -147,6 +147,21 @@ TEST(MezaProposition1, MarginSmallerThanTheEnclosureGapIsInconclusiveNeverHolds)
   EXPECT_NE(r.status, Status::kHolds);
 }
 
+// (14) needs K_vσ > 0, i.e. k_vl,i > α Σ_j max|M_ij|. Joint 2: k_vl = 2.349 N·m·s/rad, and at
+// α = 2 the sound side m_2 = 1.2 gives 2.4 > 2.349 (no K_vσ), while the attained side 1.0 gives
+// 2.0 < 2.349: the enclosure straddles, so (14) is inconclusive, never failed; with the whole
+// enclosure above 1.18 (α m_2 ≥ 2.36 > 2.349) it fails.
+TEST(MezaProposition1, ConditionFourteenFailsOnlyWhenTheFavourableSideFailsToo) {
+  MezaBounds bounds = CiceseBounds();
+  bounds.inertia_row_sum[1] = Loose(1.0, 1.2);
+  MezaResult r = CheckMezaProposition1(PaperGains(), bounds, {.alpha = 2.0});
+  EXPECT_EQ(Find(r, "meza.condition_14", -1).status, Status::kInconclusive);
+  EXPECT_EQ(r.eta, 0.0);
+  bounds.inertia_row_sum[1] = Loose(1.18, 1.2);
+  r = CheckMezaProposition1(PaperGains(), bounds, {.alpha = 2.0});
+  EXPECT_EQ(Find(r, "meza.condition_14", -1).status, Status::kFails);
+}
+
 TEST(MezaProposition1, IntegralTunerWithoutAConstantRegionFailsAssumptionTwo) {
   auto gains = PaperGains();
   gains[1].ki_constant_radius = 0.0;
