@@ -169,8 +169,9 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
   FalsificationResult result;
   result.ran = true;
   result.method = "Halton starts in Ω_c (points of the ellipsoid {W ≤ c} ⊇ Ω_c pulled along their "
-                  "ray into {V ≤ c}), simulated without saturation; V̇ on a Halton sample of "
-                  "D ∩ N refined by a pattern search";
+                  "ray into {V ≤ c}), simulated without saturation for first_horizon, then 4× "
+                  "longer up to the horizon until ‖x‖ ≤ ratio·‖x(0)‖, V non-increasing all "
+                  "along; V̇ on a Halton sample of D ∩ N refined by a pattern search";
   const int n = robot.dof();
   const auto controller = controllers::MakeController(spec, robot);
   // x = L⁻ᵀ u √(2c) maps the unit ball onto {W ≤ c}, W = ½ xᵀ P x, P = L Lᵀ.

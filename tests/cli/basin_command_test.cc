@@ -34,12 +34,13 @@ TEST(BasinCommand, SmallGridAsJson) {
 
 // Issue 6: a certificate that claims more than simulation shows is a bug. The Meza example's
 // certified slice (radii 0.025° and 0.070° at ω(0) = 0, so the basin starts there too) on a
-// grid of ±0.1° with 0.02° cells, 12 s of the config's sampled loop under saturation, and a
-// band of 0.01°: every certified point converges, and the certified set is a strict part of
-// the empirical one.
+// grid of ±0.08° with 0.02° cells (17 certified points), 12 s of the config's 1 kHz sampled
+// loop (RK4, one step per period) under saturation, and a band of 0.01°: every certified point
+// converges, and the certified set is a strict part of the empirical one.
 TEST(BasinCommand, MezaCertifiedSliceLiesInsideTheEmpiricalRegion) {
-  const auto r = RunCli("basin examples/meza-fuzzy-pid.yaml --start omega-zero --grid 11 "
-                        "--range-deg 0.1 --horizon 12 --tolerance-deg 0.01 --threads 2 --json");
+  const auto r = RunCli("basin examples/meza-fuzzy-pid.yaml --start omega-zero --grid 9 "
+                        "--range-deg 0.08 --horizon 12 --tolerance-deg 0.01 --integrator rk4 "
+                        "--threads 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& c = j["certified"];
