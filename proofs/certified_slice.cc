@@ -214,6 +214,59 @@ double PdGravityLevel(const PdFamilyLaw& law, const analysis::JointSpaceBounds& 
   return level;
 }
 
+// F with ∇U = K_p f(Λq̃): U = Σ k_p,k/λ_k F(λ_k q̃_k), F(x) = ln cosh x for tanh (written
+// without overflow), x arctan x − ½ ln(1 + x²) for arctan.
+double Potential(PdShape shape, double x) {
+  const double a = std::abs(x);
+  if (shape == PdShape::kTanh) return a + std::log1p(std::exp(-2 * a)) - std::log(2.0);
+  return a * std::atan(a) - 0.5 * std::log1p(a * a);
+}
+
+// The bounded shaped laws under saturation (tanh, arctan: |f| ≤ sup f). V = ½q̇ᵀMq̇ + U does not
+// increase while the loops agree, so k_p,k/λ_k F(λ_k |q̃_k|) ≤ V(0) < V_r keeps |q̃_k| < r_k, where
+// r_k makes k_p,k |f(λ_k r_k)| + k_v,k sup f + max|g_k| < τ_max,k (and r_k ≤ δ_k, the box): then the
+// torque never reaches a limit. r_k = f⁻¹(y_k)/λ_k shrunk by 1e-9 (which dominates libm's
+// few-ulp errors in f, f⁻¹ and F), V_r = min_k k_p,k/λ_k F(λ_k r_k) less 1e-12 of itself; a
+// joint with y_k ≥ sup f never saturates (r_k = ∞). Returns V_r, 0 when nothing is certified.
+double ShapedLevel(const PdFamilyLaw& law, const analysis::JointSpaceBounds& bounds,
+                   const models::RobotModel<double>& robot, const Eigen::VectorXd& q_d,
+                   std::string* why) {
+  const double sup = ShapeSupremum(law.shape);
+  double level = kInfinity;
+  for (int k = 0; k < law.Kp.size(); ++k) {
+    double r = kInfinity;
+    const double limit = robot.joints[k].effort_limit;
+    if (std::isfinite(limit)) {
+      double headroom = 0.0;
+      {
+        UpwardRounding upward;
+        headroom = Down(Interval(limit) - Interval(bounds.gravity_abs_max[k].upper) -
+                        Interval(law.Kv[k]) * Interval(sup));
+      }
+      if (!(headroom > 0.0)) {
+        *why = "joint " + std::to_string(k + 1) + ": k_v sup f + max|g| is not below the limit";
+        return 0.0;
+      }
+      const double y = headroom / law.Kp[k];
+      if (y < sup) {
+        const double x = law.shape == PdShape::kTanh ? std::atanh(y) : std::tan(y);
+        r = x / law.lambda[k] * (1.0 - 1e-9);
+      }
+    }
+    const bool whole_period = robot.joints[k].IsUnlimitedRevolute() &&
+                              bounds.box.upper[k] - bounds.box.lower[k] >= 2 * M_PI;
+    if (!whole_period)
+      r = std::min({r, q_d[k] - bounds.box.lower[k], bounds.box.upper[k] - q_d[k]});
+    if (!(r > 0.0)) {
+      *why = "the set-point is on or outside the box of the bounds";
+      return 0.0;
+    }
+    if (std::isfinite(r))
+      level = std::min(level, law.Kp[k] / law.lambda[k] * Potential(law.shape, law.lambda[k] * r));
+  }
+  return level * (1.0 - 1e-12);
+}
+
 CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
                        const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
                        bool saturation) {
@@ -237,9 +290,36 @@ CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
     slice.inside = [](double, double) { return true; };
     return slice;
   }
+  if (law.shape == PdShape::kTanh || law.shape == PdShape::kAtan) {
+    std::string why;
+    const double level =
+        ShapedLevel(law, bounds, config.robot, config.task.setpoints[slice.step], &why);
+    if (!(level > 0.0)) return Empty(slice, "with saturation: " + why);
+    const int i = slice.joint_i, j = slice.joint_j;
+    const auto u = [law](int k, double q) {
+      return law.Kp[k] / law.lambda[k] * Potential(law.shape, law.lambda[k] * q);
+    };
+    // The extent along each axis: the largest |q̃_k| with u_k(q̃_k) < V_r (F grows like |x|).
+    const auto extent = [&](int k) {
+      double lo = 0.0, hi = 1.0;
+      while (u(k, hi) < level && hi < 1e6) hi *= 2;
+      for (int it = 0; it < 80; ++it) (u(k, 0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
+      return hi;
+    };
+    slice.radius = std::hypot(extent(i), extent(j));
+    slice.method = "U(K_p, q̃) < V_r = " + Text(level) +
+                   " J from rest: V = ½q̇ᵀMq̇ + U does not increase, and below V_r every |q̃_k| "
+                   "stays where k_p|f(λq̃)| + k_v sup f + max|g| is under the limit";
+    slice.reason = ideal + "; saturation never engages below V_r";
+    slice.inside = [u, level, i, j](double x, double y) {
+      return (u(i, x) + u(j, y)) * (1.0 + 1e-12) < level;
+    };
+    slice.empty = false;
+    return slice;
+  }
   if (law.shape != PdShape::kLinear) {
-    return Empty(slice, "with saturation: the law may saturate, and no sublevel set free of "
-                        "saturation is derived for the shaped laws");
+    return Empty(slice, "with saturation: the sinh law's torque is unbounded in q̇, and no "
+                        "sublevel set free of saturation is derived for it");
   }
   std::string why;
   const double level =

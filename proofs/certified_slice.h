@@ -11,8 +11,9 @@
 ///   the paper's state holds ω = α∫q̃ + q̃ − s: see SliceStart. With saturation, only when the
 ///   torque bound over Ω_c is below the limits (then saturation never engages).
 /// - PD family, exact gravity compensation, no saturation (or a law certified never to
-///   saturate): the whole plane. PD + g with saturation: the sublevel set of
-///   V = ½q̇ᵀMq̇ + ½q̃ᵀK_p q̃ on which the torque provably stays below the limits.
+///   saturate): the whole plane. With saturation, PD + g and the tanh and arctan laws: the
+///   sublevel set of V = ½q̇ᵀMq̇ + U(K_p, q̃) on which the torque provably stays below the
+///   limits (sinh: nothing, its torque is unbounded in q̇).
 /// - ĝ ≠ g or no gravity compensation: nothing (the theorem bounds the steady-state error; it
 ///   does not say the error goes to zero).
 /// - A verdict other than `certified`: nothing.

@@ -106,6 +106,41 @@ TEST(CertifiedSlice, PdGravityWithSaturationIsTheLevelSetThatNeverSaturates) {
   }
 }
 
+// The tanh law above joint 1's limit (150 + 40 + max|g_1| > 200 N·m) under saturation: the
+// starts with U(K_p, q̃) < V_r, where |q̃_1| stays below r_1 = atanh((200 − max|g_1| − 40)/150)/λ
+// (joint 2 never saturates: 6 + 3 + max|g_2| < 15). Ideal-loop runs from just inside the slice
+// must command less than the limits throughout.
+TEST(CertifiedSlice, TanhLawWithSaturationIsTheLevelSetThatNeverSaturates) {
+  const Certified c = CertifyExample("tests/data/certify/tanh-over-limit.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
+  EXPECT_TRUE(SliceOf(c, SliceStart::kControllerInitialState, false).global);
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kControllerInitialState, true);
+  ASSERT_FALSE(slice.empty) << slice.reason;
+  EXPECT_FALSE(slice.global);
+  const double lambda = 0.1 * 180 / std::numbers::pi;  // 0.1/deg in 1/rad
+  const double r1 = std::atanh((200 - c.bounds.gravity_abs_max[0].upper - 40) / 150) / lambda;
+  EXPECT_TRUE(slice.inside(0.999 * r1, 0.0));
+  EXPECT_FALSE(slice.inside(1.001 * r1, 0.0));
+  const auto controller = controllers::MakeController(c.config.controller, c.config.robot);
+  analysis::SimulatorOptions ideal;
+  ideal.saturation = false;
+  ideal.viscous_friction = ideal.coulomb_friction = Eigen::VectorXd::Zero(2);
+  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  for (int k = 0; k < 8; ++k) {
+    const double angle = 2 * std::numbers::pi * k / 8;
+    // Walk in along the ray from the bounding radius to the first certified start.
+    Eigen::Vector2d q_tilde(std::cos(angle), std::sin(angle));
+    q_tilde *= slice.radius;
+    while (!slice.inside(q_tilde[0], q_tilde[1])) q_tilde *= 0.99;
+    const auto trace = analysis::Simulate(
+        c.config.robot, *controller, analysis::SetpointTask(q_d, 2.0, q_d - q_tilde), ideal);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LT(trace.tau_cmd.row(i).cwiseAbs().maxCoeff(), c.config.robot.joints[i].effort_limit)
+          << "direction " << k << ", joint " << i + 1;
+    }
+  }
+}
+
 // PD without g: the certified result is a unique equilibrium near q_d and a bound on its
 // error, not convergence to q_d, so no start is certified to converge (even q̃ = 0 moves).
 TEST(CertifiedSlice, PdWithoutGravityCompensationCertifiesNoConvergence) {
