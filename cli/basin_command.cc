@@ -20,9 +20,9 @@
 #include "analysis/config.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
-#include "models/version.h"
 #include "proofs/certificate.h"
 #include "proofs/certified_slice.h"
+#include "reports/provenance.h"
 
 namespace robocert::cli {
 namespace {
@@ -281,10 +281,8 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       }
       nlohmann::json setpoint = nlohmann::json::array();
       for (Eigen::Index k = 0; k < q_d.size(); ++k) setpoint.push_back(q_d[k]);
-      const nlohmann::json record = {
-          {"robocert_version", Version()},
-          {"git_commit", GitCommit()},
-          {"config", options->config},
+      nlohmann::json record = reports::ToJson(reports::MakeProvenance(options->config));
+      record.update(nlohmann::json{
           {"robot", config.robot.name},
           {"controller", controller->Name()},
           {"units", "SI: rad, rad/s, s, rad²"},
@@ -317,7 +315,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
                                             : nlohmann::json(no_slice_reason)},
           {"wall_seconds", seconds},
           {"certify_seconds", certify_seconds},
-          {"seconds_per_trajectory", seconds / basin.points()}};
+          {"seconds_per_trajectory", seconds / basin.points()}});
       std::cout << record.dump(2) << "\n";
     } else {
       std::cout << std::setprecision(4);

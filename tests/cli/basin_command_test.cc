@@ -21,6 +21,9 @@ TEST(BasinCommand, SmallGridAsJson) {
   EXPECT_EQ(j["points"], 25);
   EXPECT_EQ(j["slice"], nlohmann::json({1, 2}));
   EXPECT_EQ(j["saturation"], true);
+  // The provenance every record carries (reports/provenance.h).
+  for (const char* key : {"robocert_version", "git_commit", "config", "config_hash", "command_line", "date"})
+    EXPECT_TRUE(j.contains(key) && j[key].is_string() && !j[key].get<std::string>().empty()) << key;
   EXPECT_EQ(j["map"].size(), 5u);
   // PD + g under saturation: certified on the sublevel set that never saturates (bounded).
   ASSERT_TRUE(j["certified"].is_object());
