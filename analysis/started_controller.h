@@ -26,6 +26,14 @@ class StartedController final : public controllers::Controller {
   Eigen::VectorXd StateDerivative(const controllers::ControllerInput& in) const override {
     return inner_.StateDerivative(in);
   }
+  void TorqueInto(const controllers::ControllerInput& in,
+                  Eigen::Ref<Eigen::VectorXd> tau) const override {
+    inner_.TorqueInto(in, tau);
+  }
+  void StateDerivativeInto(const controllers::ControllerInput& in,
+                           Eigen::Ref<Eigen::VectorXd> z_dot) const override {
+    inner_.StateDerivativeInto(in, z_dot);
+  }
 
  private:
   const controllers::Controller& inner_;

@@ -214,6 +214,10 @@ ControllerTheorem CheckControllerTheorem(const controllers::ControllerSpec& spec
   if (std::holds_alternative<ReyesSwitchingParameters>(spec.parameters))
     return None(spec.type, "the switching law (10) of Reyes et al. is not a member of the family "
                            "(3) covered by their Proposition");
+  if (std::holds_alternative<ReyesSwitchingTaskParameters>(spec.parameters))
+    return None(spec.type, "the task-space switching law (Remark III with (10)) of Reyes et al. is "
+                           "covered neither by their Proposition (a joint-space result) nor by "
+                           "any obligation here");
   return None(spec.type, "the Jacobian-transpose (Cartesian) law has no joint-space obligations "
                          "here");
 }

@@ -68,6 +68,9 @@ TEST(ControllerTheorems, EveryControllerTypeGetsItsTheorem) {
       {"{type: jacobian-transpose, kp: [100, 100, 100], lambda: [1, 1, 1], kv: [10, 1], "
        "lambda_v: [0.1, 0.1]}",
        TheoremKind::kNone, "none"},
+      {"{type: reyes-switching-task, kp: [150, 150, 150], lambda: [10, 10, 10], "
+       "sigma: [100, 100, 100], kv: [40, 5], target: [-0.6, 0, 0]}",
+       TheoremKind::kNone, "none"},
       {"{type: pid, kp: [3, 1], ki: [1, 0.1], kd: [2, 0.3], gravity_compensation: true, "
        "gravity_model: {payload_mass: 1}}",
        TheoremKind::kNone, "none"},
