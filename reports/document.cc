@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "reports/xml_escape.h"
+
 namespace robocert::reports {
 namespace {
 
@@ -49,32 +51,32 @@ std::string VerdictClass(const std::string& headline) {
 struct HtmlBlock {
   std::ostringstream& out;
   int& figure_index;
-  void operator()(const Paragraph& p) const { out << "<p>" << HtmlEscape(p.text) << "</p>\n"; }
+  void operator()(const Paragraph& p) const { out << "<p>" << XmlEscape(p.text) << "</p>\n"; }
   void operator()(const BulletList& l) const {
     out << "<ul>\n";
-    for (const auto& item : l.items) out << "<li>" << HtmlEscape(item) << "</li>\n";
+    for (const auto& item : l.items) out << "<li>" << XmlEscape(item) << "</li>\n";
     out << "</ul>\n";
   }
   void operator()(const Table& t) const {
     out << "<table>\n<thead><tr>";
-    for (const auto& h : t.header) out << "<th>" << HtmlEscape(h) << "</th>";
+    for (const auto& h : t.header) out << "<th>" << XmlEscape(h) << "</th>";
     out << "</tr></thead>\n<tbody>\n";
     for (const auto& row : t.rows) {
       out << "<tr>";
-      for (const auto& cell : row) out << "<td>" << HtmlEscape(cell) << "</td>";
+      for (const auto& cell : row) out << "<td>" << XmlEscape(cell) << "</td>";
       out << "</tr>\n";
     }
     out << "</tbody>\n</table>\n";
   }
   void operator()(const Figure& f) const {
     ++figure_index;
-    out << "<figure id=\"" << HtmlEscape(f.plot.name) << "\">\n";
+    out << "<figure id=\"" << XmlEscape(f.plot.name) << "\">\n";
     if (f.plot.svg)
       out << InlineSvg(*f.plot.svg, "fig" + std::to_string(figure_index)) << "\n";
     else
-      out << "<p class=\"absent\">Plot absent (" << HtmlEscape(f.plot.name)
-          << ".svg): " << HtmlEscape(f.plot.error) << "</p>\n";
-    out << "<figcaption>" << HtmlEscape(f.plot.caption) << "</figcaption>\n</figure>\n";
+      out << "<p class=\"absent\">Plot absent (" << XmlEscape(f.plot.name)
+          << ".svg): " << XmlEscape(f.plot.error) << "</p>\n";
+    out << "<figcaption>" << XmlEscape(f.plot.caption) << "</figcaption>\n</figure>\n";
   }
 };
 
@@ -109,40 +111,16 @@ struct MarkdownBlock {
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
-
 std::string RenderHtml(const Document& document) {
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
-      << "<meta charset=\"utf-8\"/>\n<title>" << HtmlEscape(document.title) << "</title>\n"
+      << "<meta charset=\"utf-8\"/>\n<title>" << XmlEscape(document.title) << "</title>\n"
       << "<style>" << kStyle << "</style>\n</head>\n<body>\n"
-      << "<h1 class=\"" << VerdictClass(document.headline) << "\">" << HtmlEscape(document.headline)
+      << "<h1 class=\"" << VerdictClass(document.headline) << "\">" << XmlEscape(document.headline)
       << "</h1>\n";
   int figure_index = 0;
   for (const Section& section : document.sections) {
-    out << "<section>\n<h2>" << HtmlEscape(section.title) << "</h2>\n";
+    out << "<section>\n<h2>" << XmlEscape(section.title) << "</h2>\n";
     for (const Block& block : section.blocks) std::visit(HtmlBlock{out, figure_index}, block);
     out << "</section>\n";
   }

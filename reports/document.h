@@ -53,7 +53,4 @@ std::string RenderHtml(const Document& document);
 /// `![caption](NAME.svg)`, absent ones as a sentence that says so.
 std::string RenderMarkdown(const Document& document);
 
-/// `text` with &, <, > and " as entities (for HTML text and attribute values).
-std::string HtmlEscape(const std::string& text);
-
 }  // namespace robocert::reports

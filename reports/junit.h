@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "proofs/obligation.h"
+#include "reports/xml_escape.h"
 
 namespace robocert::reports {
 
@@ -18,8 +19,5 @@ namespace robocert::reports {
 /// with the reason, so they inform without failing the job.
 std::string JUnitXml(const std::string& suite, const std::vector<proofs::Obligation>& obligations);
 
-/// `text` with &, <, >, " and ' replaced by XML entities, and control characters other than tab,
-/// newline and carriage return dropped (XML 1.0 cannot carry them).
-std::string XmlEscape(const std::string& text);
 
 }  // namespace robocert::reports
