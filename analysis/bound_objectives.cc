@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Eigenvalues>
 
@@ -230,6 +231,7 @@ class GravityObjectives : public BoxObjectives {
         f += G(i, j) * d[j];
       }
       AbsoluteBound(Intersect(f, gn[i]), df, &(*out)[i]);
+      (*out)[i].centre_lower = Mignitude(gc[i]);
     }
   }
 
@@ -273,6 +275,7 @@ class GravityJacobianObjectives : public BoxObjectives {
       }
     }
     F = SymmetricIntersection(F);
+    const MatrixX<Interval> Gcs = SymmetricIntersection(Gc);
     std::vector<Interval> df(n_);
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
       if (!active[p]) continue;
@@ -282,6 +285,7 @@ class GravityJacobianObjectives : public BoxObjectives {
         df[k] = Intersect(dG[k](i, j), dG[k](j, i));
       }
       AbsoluteBound(F(i, j), df, &(*out)[p]);
+      (*out)[p].centre_lower = Mignitude(Gcs(i, j));
     }
     const int norm = static_cast<int>(pairs_.size());
     if (active[norm]) {
@@ -290,6 +294,7 @@ class GravityJacobianObjectives : public BoxObjectives {
       b.sensitivity.resize(n_);
       for (int k = 0; k < n_; ++k) b.sensitivity[k] = NormBound(dG[k]);
       b.monotone = Eigen::VectorXi::Zero(n_);
+      b.centre_lower = SymmetricNormLowerBound(Gcs);
     }
   }
 
@@ -338,15 +343,16 @@ class InertiaObjectives : public BoxObjectives {
       const auto [i, j] = pairs_[p];
       for (int k = 0; k < n_; ++k) df[k] = D[k](i, j);
       AbsoluteBound(F(i, j), df, &(*out)[p]);
+      (*out)[p].centre_lower = Mignitude(Mc(i, j));
     }
     const int top = static_cast<int>(pairs_.size());
     Eigen::VectorXd sensitivity(n_);
     for (int k = 0; k < n_; ++k) sensitivity[k] = NormBound(D[k]);
     if (active[top]) {
-      (*out)[top] = {LambdaMaxUpperBound(F), sensitivity, Eigen::VectorXi::Zero(n_)};
+      (*out)[top] = {LambdaMaxUpperBound(F), sensitivity, Eigen::VectorXi::Zero(n_), LambdaMaxAttained(Mc)};
     }
     if (active[top + 1]) {
-      (*out)[top + 1] = {-LambdaMinLowerBound(F), sensitivity, Eigen::VectorXi::Zero(n_)};
+      (*out)[top + 1] = {-LambdaMinLowerBound(F), sensitivity, Eigen::VectorXi::Zero(n_), -LambdaMinAttained(Mc)};
     }
   }
 
@@ -376,22 +382,87 @@ double SliceNormBound(const std::vector<MatrixX<Interval>>& gamma) {
   return std::sqrt(sum);  // IEEE sqrt honours the upward rounding mode
 }
 
+/// x(θ) on the unit sphere S^{n−1} in hyperspherical coordinates (see CoriolisDomain) and, when
+/// dx is non-null, the columns ∂x/∂θ_l. T is double or Interval.
+template <typename T>
+VectorX<T> SpherePoint(const VectorX<T>& theta, int n, std::vector<VectorX<T>>* dx) {
+  using std::cos;
+  using std::sin;
+  const int a = n - 1;
+  VectorX<T> s(a), c(a);
+  for (int m = 0; m < a; ++m) {
+    if constexpr (std::is_same_v<T, Interval>) {
+      s[m] = robocert::sin(theta[m]);
+      c[m] = robocert::cos(theta[m]);
+    } else {
+      s[m] = sin(theta[m]);
+      c[m] = cos(theta[m]);
+    }
+  }
+  // x_i = Π_{m<i} sin θ_m · cos θ_i for i < n − 1, and x_{n−1} = Π_{m<n−1} sin θ_m; the
+  // derivative in θ_l swaps sin θ_l for cos θ_l (l below i) or cos θ_i for −sin θ_i (l = i).
+  auto entry = [&](int i, int l) {
+    if (l > i) return T(0.0);
+    T v(1.0);
+    for (int m = 0; m < i && m < a; ++m) v *= (m == l) ? c[m] : s[m];
+    if (i < a) v *= (l == i) ? T(-s[i]) : c[i];
+    return v;
+  };
+  VectorX<T> x(n);
+  for (int i = 0; i < n; ++i) x[i] = entry(i, -1);
+  if (dx) {
+    dx->assign(a, VectorX<T>(n));
+    for (int l = 0; l < a; ++l)
+      for (int i = 0; i < n; ++i) (*dx)[l][i] = entry(i, l);
+  }
+  return x;
+}
+
+/// xᵀ A y for interval matrices and vectors, A symmetric.
+Interval Bilinear(const VectorX<Interval>& x, const MatrixX<Interval>& A, const VectorX<Interval>& y) {
+  Interval sum(0.0);
+  for (int i = 0; i < A.rows(); ++i) {
+    Interval row(0.0);
+    for (int j = 0; j < A.cols(); ++j) row += A(i, j) * y[j];
+    sum += x[i] * row;
+  }
+  return sum;
+}
+
+/// A guaranteed lower bound of ‖(vᵀΓ[k]v)_k‖ / ‖v‖² for the point vector v, Γ enclosed by gamma.
+double CoriolisRatioLower(const std::vector<MatrixX<Interval>>& gamma, const Eigen::VectorXd& v) {
+  const VectorX<Interval> x = Points(v);
+  Interval norm2(0.0), vv(0.0);
+  for (int i = 0; i < x.size(); ++i) vv += square(x[i]);
+  for (const MatrixX<Interval>& g : gamma) norm2 += square(Bilinear(x, g, x));
+  const double lower = std::nextafter(std::sqrt(norm2.lower()), 0.0);
+  return -((-lower) / vv.upper());  // lower / ‖v‖², rounded down
+}
+
+/// k_c = max over (q, θ) of f(q, θ) = ‖y‖, y_k = x(θ)ᵀ Γ[k](q) x(θ), on CoriolisDomain.
 class CoriolisObjectives : public BoxObjectives {
  public:
   explicit CoriolisObjectives(const RobotModel<double>& robot)
       : robot_(robot), robot_I_(robot.Cast<Interval>()), kernel_(MakeJetKernel(robot)), n_(robot.dof()) {}
   int count() const override { return 1; }
-  std::vector<bool> StructurallyIrrelevant() const override { return InertiaIrrelevant(robot_); }
+  std::vector<bool> StructurallyIrrelevant() const override {
+    std::vector<bool> out = InertiaIrrelevant(robot_);
+    out.resize(2 * n_ - 1, false);  // the angles always matter
+    return out;
+  }
 
   void Bound(const Box& box, const std::vector<char>& active,
              std::vector<ObjectiveBound>* out) const override {
     if (!active[0]) return;
+    const int a = n_ - 1, dims = n_ + a;
     const Eigen::VectorXd c = BoxCentre(box);
     const VectorX<Interval> d = Offsets(box, c);
+    const Box q_box{box.lower.head(n_), box.upper.head(n_)};
+    // Γ over the configuration box in mean-value form, ∩ its natural enclosure.
     std::vector<MatrixX<Interval>> natural;
-    std::vector<std::vector<MatrixX<Interval>>> dgamma;
-    kernel_->Christoffel(box, &natural, &dgamma);
-    const std::vector<MatrixX<Interval>> gc = models::Christoffel(robot_I_, Points(c));
+    std::vector<std::vector<MatrixX<Interval>>> dgamma;  // dgamma[m][k] = ∂Γ[k]/∂q_m over Q
+    kernel_->Christoffel(q_box, &natural, &dgamma);
+    const std::vector<MatrixX<Interval>> gc = models::Christoffel(robot_I_, Points(c.head(n_)));
     std::vector<MatrixX<Interval>> gamma(n_, MatrixX<Interval>(n_, n_));
     for (int k = 0; k < n_; ++k) {
       for (int i = 0; i < n_; ++i) {
@@ -402,22 +473,58 @@ class CoriolisObjectives : public BoxObjectives {
         }
       }
     }
+    // The unit vector over the angle box and at its centre.
+    std::vector<VectorX<Interval>> dx;
+    const VectorX<Interval> x = SpherePoint<Interval>(BoxIntervals(box).tail(a), n_, &dx);
+    const VectorX<Interval> xc = SpherePoint<Interval>(Points(c.tail(a)), n_, nullptr);
+    // y_k in mean-value form over (q, θ), and ∂y_k/∂v for every variable v = (q, θ).
+    std::vector<Interval> y(n_);
+    std::vector<std::vector<Interval>> dy(dims, std::vector<Interval>(n_));
+    Interval F_centre(0.0), F_natural(0.0);
+    for (int k = 0; k < n_; ++k) {
+      const Interval yc = Bilinear(xc, gc[k], xc);
+      Interval mv = yc;
+      for (int m = 0; m < n_; ++m) {
+        dy[m][k] = Bilinear(x, dgamma[m][k], x);
+        mv += dy[m][k] * d[m];
+      }
+      for (int l = 0; l < a; ++l) {
+        dy[n_ + l][k] = 2.0 * Bilinear(x, gamma[k], dx[l]);
+        mv += dy[n_ + l][k] * d[n_ + l];
+      }
+      y[k] = Intersect(mv, Bilinear(x, gamma[k], x));
+      F_centre += square(yc);
+      F_natural += square(y[k]);
+    }
+    // F = ‖y‖² in mean-value form too (its excess shrinks with the square of the box width),
+    // ∂F/∂v = 2 Σ_k y_k ∂y_k/∂v; F and f = sqrt(F) are monotone together.
     ObjectiveBound& b = (*out)[0];
-    b.upper = SliceNormBound(gamma);
-    b.sensitivity = Eigen::VectorXd::Zero(n_);
-    for (int m = 0; m < n_; ++m)
-      for (int k = 0; k < n_; ++k) b.sensitivity[m] += NormBound(dgamma[m][k]);
-    b.monotone = Eigen::VectorXi::Zero(n_);
+    b.sensitivity = Eigen::VectorXd::Zero(dims);
+    b.monotone = Eigen::VectorXi::Zero(dims);
+    Interval F = F_centre;
+    for (int v = 0; v < dims; ++v) {
+      Interval dF(0.0);
+      double slope2 = 0.0;
+      for (int k = 0; k < n_; ++k) {
+        dF += 2.0 * y[k] * dy[v][k];
+        slope2 += Magnitude(dy[v][k]) * Magnitude(dy[v][k]);
+      }
+      F += dF * d[v];
+      b.sensitivity[v] = std::sqrt(slope2);  // |∂f/∂v| ≤ ‖∂y/∂v‖, rounded up
+      b.monotone[v] = SignOf(dF);
+    }
+    F = Intersect(F, F_natural);
+    // The Cauchy–Schwarz relaxation φ(Q) = sqrt(Σ_k ‖Γ[k](Q)‖₂²) ≥ f holds for every angle:
+    // it is the better bound while the angle box is the whole sphere.
+    b.upper = std::min(std::sqrt(std::max(F.upper(), 0.0)), SliceNormBound(gamma));
+    // F_centre encloses f² at the exact centre (q_c, θ_c), where x(θ_c) is exactly a unit vector.
+    b.centre_lower = std::nextafter(std::sqrt(std::max(F_centre.lower(), 0.0)), 0.0);
   }
 
-  void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const override {
-    const std::vector<MatrixX<Interval>> gamma = models::Christoffel(robot_I_, Points(q));
-    Interval sum(0.0);
-    for (const MatrixX<Interval>& g : gamma) {
-      const Interval s(SymmetricNormLowerBound(g));
-      sum += s * s;
-    }
-    out->assign(1, std::nextafter(std::sqrt(sum.lower()), 0.0));
+  void Attained(const Eigen::VectorXd& point, std::vector<double>* out) const override {
+    const std::vector<MatrixX<Interval>> gamma = models::Christoffel(robot_I_, Points(point.head(n_)));
+    const Eigen::VectorXd x = SpherePoint<double>(point.tail(n_ - 1), n_, nullptr);
+    out->assign(1, CoriolisRatioLower(gamma, x));
   }
 
  private:
@@ -449,40 +556,44 @@ std::unique_ptr<BoxObjectives> MakeCoriolisObjectives(const RobotModel<double>& 
   return std::make_unique<CoriolisObjectives>(robot);
 }
 
-double CoriolisConstantAttained(const RobotModel<double>& robot, const Eigen::VectorXd& q,
-                                const Eigen::VectorXd& x) {
-  const int n = robot.dof();
-  const std::vector<MatrixX<Interval>> gamma = models::Christoffel(robot.Cast<Interval>(), Points(q));
-  std::vector<Eigen::MatrixXd> mid;
-  for (const MatrixX<Interval>& g : gamma) mid.push_back(Midpoint(g));
-  // ‖B(x, x)‖ / ‖x‖², soundly, for one x.
-  auto value = [&](const Eigen::VectorXd& v) {
-    Interval norm2(0.0), vv(0.0);
-    for (int i = 0; i < n; ++i) vv += Interval(v[i]) * v[i];
-    for (int k = 0; k < n; ++k) {
-      Interval y(0.0);
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) y += Interval(v[i]) * gamma[k](i, j) * v[j];
-      norm2 += y * y;
-    }
-    const double lower = std::nextafter(std::sqrt(norm2.lower()), 0.0);
-    return -((-lower) / vv.upper());  // lower / ‖x‖², rounded down
-  };
-  if (x.size() == n && x.squaredNorm() > 0.0) return value(x);
-  double best = 0.0;
-  for (int start = 0; start < n; ++start) {
-    Eigen::VectorXd v = Eigen::VectorXd::Constant(n, 0.3);
-    v[start] = 1.0;
-    v.normalize();
-    for (int iteration = 0; iteration < 30; ++iteration) {
-      Eigen::VectorXd next = Eigen::VectorXd::Zero(n);  // ∝ ∇_x ‖B(x,x)‖²
-      for (int k = 0; k < n; ++k) next += (v.dot(mid[k] * v)) * (mid[k] * v);
-      if (next.norm() == 0.0) break;
-      v = next.normalized();
-    }
-    best = std::max(best, value(v));
+Box CoriolisDomain(const Box& q_domain, std::vector<bool>* periodic) {
+  const int n = static_cast<int>(q_domain.lower.size()), a = n - 1;
+  Box out{Eigen::VectorXd(n + a), Eigen::VectorXd(n + a)};
+  out.lower.head(n) = q_domain.lower;
+  out.lower.tail(a).setZero();
+  out.upper.head(n) = q_domain.upper;
+  periodic->resize(n + a, false);
+  // Upper ends rounded up, so the angle box covers the (half) sphere.
+  const double pi_up = std::nextafter(M_PI, 4.0);
+  if (a == 1) {
+    out.upper[n] = pi_up;  // x = (cos θ, sin θ), θ ∈ [0, π]: f has period π in θ
+    (*periodic)[n] = true;
+  } else if (a >= 2) {
+    out.upper[n] = std::nextafter(M_PI / 2, 4.0);  // x_1 = cos θ_1 ≥ 0
+    for (int l = 1; l < a - 1; ++l) out.upper[n + l] = pi_up;
+    out.upper[n + a - 1] = std::nextafter(2.0 * M_PI, 7.0);
+    (*periodic)[n + a - 1] = true;
   }
-  return best;
+  return out;
+}
+
+Eigen::VectorXd UnitVectorFromAngles(const Eigen::VectorXd& theta) {
+  return SpherePoint<double>(theta, static_cast<int>(theta.size()) + 1, nullptr);
+}
+
+Eigen::VectorXd AnglesFromUnitVector(const Eigen::VectorXd& v) {
+  const int n = static_cast<int>(v.size()), a = n - 1;
+  Eigen::VectorXd x = v;
+  // f(x) = f(−x): take the sign that lies in CoriolisDomain's half sphere.
+  if ((a == 1 && x[1] < 0.0) || (a >= 2 && x[0] < 0.0)) x = -x;
+  Eigen::VectorXd theta(a);
+  for (int l = 0; l + 1 < a; ++l) theta[l] = std::atan2(x.tail(n - l - 1).norm(), x[l]);
+  if (a >= 1) {
+    double last = std::atan2(x[n - 1], x[n - 2]);
+    if (last < 0.0) last += 2.0 * M_PI;
+    theta[a - 1] = last;
+  }
+  return theta;
 }
 
 }  // namespace robocert::analysis

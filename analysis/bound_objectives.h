@@ -30,14 +30,25 @@ std::unique_ptr<BoxObjectives> MakeGravityJacobianObjectives(const models::Robot
 /// derivatives from InertiaDerivatives.
 std::unique_ptr<BoxObjectives> MakeInertiaObjectives(const models::RobotModel<double>& robot);
 
-/// One objective: φ(q) = sqrt(Σ_k ‖Γ[k](q)‖₂²) [kg·m²], an upper bound of the Coriolis
-/// constant at q, ‖C(q, x) y‖ ≤ φ(q) ‖x‖ ‖y‖ (Cauchy–Schwarz on (C(q,x)y)_k = xᵀ Γ[k] y).
+/// One objective over CoriolisDomain: f(q, θ) = ‖y‖ with y_k = x(θ)ᵀ Γ[k](q) x(θ), whose
+/// maximum is the Coriolis constant k_c = max ‖C(q, x) y‖ / (‖x‖ ‖y‖) [kg·m²]: for each q the
+/// norm of the symmetric bilinear map (x, y) ↦ (xᵀ Γ[k] y)_k is attained at x = y, since
+/// max_{‖u‖=1} uᵀ B(x, y) is the norm of the symmetric matrix Σ_k u_k Γ[k], which is attained
+/// on its diagonal. y and ‖y‖² are enclosed in mean-value form over (q, θ), and the bound is
+/// also capped by the θ-free relaxation sqrt(Σ_k ‖Γ[k](Q)‖₂²) (Cauchy–Schwarz).
 std::unique_ptr<BoxObjectives> MakeCoriolisObjectives(const models::RobotModel<double>& robot);
 
-/// A guaranteed lower bound of k_c(q) = max ‖C(q, x) y‖ / (‖x‖ ‖y‖) at one configuration:
-/// ‖(xᵀ Γ[k] x)_k‖ / ‖x‖² for the given x, or when x is empty for the best x of a few power
-/// iterations from deterministic starts. @pre inside an UpwardRounding scope.
-double CoriolisConstantAttained(const models::RobotModel<double>& robot, const Eigen::VectorXd& q,
-                                const Eigen::VectorXd& x = Eigen::VectorXd());
+/// The Coriolis search domain: the configuration box Q [rad or m] times the hyperspherical
+/// angles θ of a unit vector x(θ) ∈ Rⁿ (x_1 = cos θ_1, x_2 = sin θ_1 cos θ_2, …, x_n = sin θ_1
+/// ⋯ sin θ_{n−1}), over half the sphere (f(x) = f(−x)): θ ∈ [0, π] when n = 2; else θ_1 ∈
+/// [0, π/2], the middle angles in [0, π] and the last in [0, 2π], which is periodic. Extends
+/// `periodic` (Q's flags) by the angles' flags. Size n + (n − 1).
+Box CoriolisDomain(const Box& q_domain, std::vector<bool>* periodic);
+
+/// x(θ) for the angles of CoriolisDomain (size n − 1), in double: a unit vector of size n.
+Eigen::VectorXd UnitVectorFromAngles(const Eigen::VectorXd& theta);
+
+/// Angles θ with x(θ) = ±v / ‖v‖ inside CoriolisDomain's half sphere (v non-zero, size n).
+Eigen::VectorXd AnglesFromUnitVector(const Eigen::VectorXd& v);
 
 }  // namespace robocert::analysis

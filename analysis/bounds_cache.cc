@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 /// Bumped whenever the file layout or the algorithms change what a key's result would be.
-constexpr int kFormatVersion = 2;
+constexpr int kFormatVersion = 3;  // 3: k_c searched over (q, unit x); Ipopt polish
 
 /// A double as an exact hexadecimal float ("0x1.8p+1", "inf", "-inf"): exact in both directions
 /// whatever the rounding mode.
@@ -166,7 +166,8 @@ std::string BoundsCacheKey(const models::RobotModel<double>& robot, const models
   key << "robocert-bounds v" << kFormatVersion << "; model " << models::ModelHash(robot) << "; box";
   for (int j = 0; j < box.lower.size(); ++j) key << " [" << Hex(box.lower[j]) << "," << Hex(box.upper[j]) << "]";
   key << "; rel_gap " << Hex(options.rel_gap) << "; time_limit " << Hex(options.time_limit)
-      << "; starts " << options.starts << "; screening_points " << options.screening_points;
+      << "; starts " << options.starts << "; screening_points " << options.screening_points
+      << "; polish " << (options.polish ? 1 : 0);
   return key.str();
 }
 
@@ -187,7 +188,8 @@ std::string SerializeBounds(const JointSpaceBounds& b, const std::string& key) {
                   {"time_limit", Hex(b.options.time_limit)},
                   {"starts", b.options.starts},
                   {"screening_points", b.options.screening_points},
-                  {"threads", b.options.threads}};
+                  {"threads", b.options.threads},
+                  {"polish", b.options.polish}};
   j["gravity_jacobian_abs_max"] = ToJson(b.gravity_jacobian_abs_max);
   j["gravity_jacobian_row_sum"] = ToJson(b.gravity_jacobian_row_sum);
   j["gravity_lipschitz"] = ToJson(b.gravity_lipschitz);
@@ -219,6 +221,7 @@ std::optional<JointSpaceBounds> DeserializeBounds(const std::string& text, const
     b.options.starts = o.at("starts").get<int>();
     b.options.screening_points = o.at("screening_points").get<int>();
     b.options.threads = o.at("threads").get<int>();
+    b.options.polish = o.at("polish").get<bool>();
     b.gravity_jacobian_abs_max = MatrixFromJson(j.at("gravity_jacobian_abs_max"), n);
     b.gravity_jacobian_row_sum = VectorFromJson(j.at("gravity_jacobian_row_sum"), n);
     b.gravity_lipschitz = EnclosureFromJson(j.at("gravity_lipschitz"), n);

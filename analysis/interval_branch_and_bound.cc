@@ -144,12 +144,10 @@ class Search {
     bounds->assign(K_, ObjectiveBound{});
     objectives_.Bound(box, active, bounds);
     ++result_.boxes;
-    const Eigen::VectorXd centre = Centre(box);
-    objectives_.Attained(centre, &attained_);
     for (int k = 0; k < K_; ++k) {
-      if (attained_[k] > result_.lower[k]) {
-        result_.lower[k] = attained_[k];
-        result_.witness[k] = centre;
+      if ((*bounds)[k].centre_lower > result_.lower[k]) {
+        result_.lower[k] = (*bounds)[k].centre_lower;
+        result_.witness[k] = Centre(box);
       }
     }
   }
@@ -373,7 +371,6 @@ class Search {
   const int n_;
   BranchAndBoundResult result_;
   std::vector<double> dropped_upper_;
-  std::vector<double> attained_;
   std::vector<Node> nodes_;  ///< pool; alive_objectives == 0 marks a free slot
   std::vector<int> free_;
   long live_{0};

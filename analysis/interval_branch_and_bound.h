@@ -5,6 +5,7 @@
 /// search share each box's evaluation: one interval pass gives every objective's enclosure.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct ObjectiveBound {
   double upper{0.0};               ///< f(q) ≤ upper for every q in the box
   Eigen::VectorXd sensitivity;     ///< size n: ≥ sup |∂f/∂q_j| over the box (0 when f ignores q_j)
   Eigen::VectorXi monotone;        ///< size n: +1 when ∂f/∂q_j > 0 on the box, −1 when < 0, else 0
+  /// A guaranteed lower bound of f at the box's centre (lower + (upper − lower)/2 per side), an
+  /// attained value the bound's own evaluation gives for free; −∞ when not computed.
+  double centre_lower{-std::numeric_limits<double>::infinity()};
 };
 
 /// The functions f_k of one search. Implementations evaluate in interval arithmetic and are
@@ -38,7 +42,8 @@ class BoxObjectives {
   /// Sound bounds over `box` for the objectives with active[k] (others may be left default).
   virtual void Bound(const Box& box, const std::vector<char>& active,
                      std::vector<ObjectiveBound>* out) const = 0;
-  /// Guaranteed lower bounds of f_k(q) at the point q, for every k (attained values).
+  /// Guaranteed lower bounds of f_k(q) at the point q, for every k (attained values). The
+  /// search itself uses ObjectiveBound::centre_lower; this serves points from elsewhere.
   virtual void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const = 0;
 };
 

@@ -48,7 +48,11 @@ struct Family {
   std::vector<Eigen::VectorXd> ipopt_points;  ///< every Ipopt result (q then v)
   double ipopt_seconds{0.0};
   double search_seconds{0.0};  ///< both phases
-  bool always_ipopt{false};    ///< the search does not produce this family's attained side
+  /// The search runs over (q, θ), θ the angles of a unit vector (CoriolisDomain), and its
+  /// points convert to and from the programs' (q, v).
+  bool sphere{false};
+  Box domain;                  ///< the search's domain
+  std::vector<bool> periodic;  ///< per side of `domain`
   BranchAndBoundResult result;
 };
 
@@ -143,6 +147,86 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
 
 }
 
+/// A program's point (q, v) as a point of the family's search domain.
+Eigen::VectorXd SearchPoint(const Family& family, const Eigen::VectorXd& point, int n) {
+  if (!family.sphere) return point.head(n);
+  Eigen::VectorXd out(2 * n - 1);
+  const Eigen::VectorXd v = point.tail(n);
+  out << point.head(n), AnglesFromUnitVector(v.norm() > 0.0 ? v : Eigen::VectorXd::Ones(n));
+  return out;
+}
+
+/// A search witness as a program's point (q, v); empty if there is none.
+Eigen::VectorXd ProgramPoint(const Family& family, const Eigen::VectorXd& witness, int n) {
+  if (witness.size() != family.domain.lower.size()) return {};
+  Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
+  point.head(n) = witness.head(n);
+  if (family.sphere) point.tail(n) = UnitVectorFromAngles(witness.tail(n - 1));
+  return point;
+}
+
+/// Raises the attained side of a finished search to the local maxima Ipopt finds from its
+/// witnesses: one local solve per objective, from the witness, of the program (sign of |f|)
+/// largest there; a program with a unit vector the search does not carry starts from the
+/// candidates' unit vector that is best at the witness. The sound side is unchanged.
+void Polish(const RobotModel<double>& robot, const Box& box, const std::vector<Eigen::VectorXd>& candidates,
+            ExtremumSolver& solver, Family* family) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = robot.dof();
+  std::vector<Eigen::VectorXd> points;
+  for (size_t k = 0; k < family->programs.size(); ++k) {
+    Eigen::VectorXd p = ProgramPoint(*family, family->result.witness[k], n);
+    if (p.size() == 0) continue;
+    SmoothProgram best;
+    double best_value = -std::numeric_limits<double>::infinity();
+    for (const ProgramSpec& spec : family->programs[k]) {
+      SmoothProgram program = MakeProgram(robot, box, spec);
+      const int m = static_cast<int>(program.lower.size());
+      if (HasUnitVector(spec.kind) && !family->sphere) {
+        Eigen::VectorXd trial = p;
+        double best_v = -std::numeric_limits<double>::infinity();
+        for (const Eigen::VectorXd& c : candidates) {
+          trial.tail(n) = c.tail(n);
+          const double value = program.objective(trial.head(m), nullptr);
+          if (value > best_v) {
+            best_v = value;
+            p.tail(n) = c.tail(n);
+          }
+        }
+      }
+      const double value = program.objective(p.head(m), nullptr);
+      if (value > best_value) {
+        best_value = value;
+        best = std::move(program);
+      }
+    }
+    if (!std::isfinite(best_value)) continue;
+    const int m = static_cast<int>(best.lower.size());
+    const ExtremumResult result = solver.Maximize(best, {p.head(m)});
+    family->status[k] = "Ipopt from the search's witness: " +
+                        (result.succeeded == result.runs ? std::string("converged") : result.status);
+    if (result.x.size() == m) {
+      Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
+      point.head(m) = result.x;
+      points.push_back(point);
+    }
+  }
+  family->ipopt_seconds += Seconds(start);
+  UpwardRounding rounding;
+  std::vector<double> attained;
+  BranchAndBoundResult& r = family->result;
+  for (const Eigen::VectorXd& point : points) {
+    const Eigen::VectorXd x = SearchPoint(*family, point, n);
+    family->objectives->Attained(x, &attained);
+    for (size_t k = 0; k < attained.size(); ++k) {
+      if (attained[k] > r.lower[k]) {
+        r.lower[k] = attained[k];
+        r.witness[k] = x;
+      }
+    }
+  }
+}
+
 /// Sound attained values at every Ipopt point seed the search. @pre inside UpwardRounding.
 void SeedFromIpopt(Family* family, int n) {
   const int K = family->objectives->count();
@@ -150,7 +234,7 @@ void SeedFromIpopt(Family* family, int n) {
   family->initial_witness.assign(K, Eigen::VectorXd());
   std::vector<double> attained;
   for (const Eigen::VectorXd& point : family->ipopt_points) {
-    const Eigen::VectorXd q = point.head(n);
+    const Eigen::VectorXd q = SearchPoint(*family, point, n);
     family->objectives->Attained(q, &attained);
     for (int k = 0; k < K; ++k) {
       if (attained[k] > family->initial_lower[k]) {
@@ -172,7 +256,10 @@ Enclosure FromSearch(const Family& family, int k, const std::string& method, boo
     e.lower = r.lower[k];
     e.upper = r.upper[k];
   }
-  e.witness = r.witness[k];
+  // The Coriolis search's witness is (q, θ): the configuration is its head.
+  const Eigen::VectorXd& w = r.witness[k];
+  const Eigen::Index dof = family.sphere ? (family.domain.lower.size() + 1) / 2 : w.size();
+  e.witness = w.size() > 0 ? Eigen::VectorXd(w.head(dof)) : w;
   e.method = method;
   e.status = family.status[k];
   e.gap = RelativeGap(e.lower, e.upper);
@@ -184,10 +271,12 @@ Enclosure FromSearch(const Family& family, int k, const std::string& method, boo
 
 std::string Starts(const BoundsOptions& options, bool signs) {
   return "attained side: interval values at the best of " + std::to_string(options.screening_points) +
-         " screened Halton points and the box corners and at the search's box centres, then, for a "
-         "search that did not settle within " + std::to_string(static_cast<int>(100 * kScreenedShare)) +
-         " % of its budget, ipopt multistart (" + std::to_string(options.starts) + " starts" +
-         (signs ? " per sign" : "") + ", exact Jet gradients; status says whether it ran)";
+         " screened Halton points and the box corners and at the search's box centres" +
+         (options.polish ? ", raised by Ipopt (exact Jet gradients) from the settled search's witness" : "") +
+         "; a search that did not settle within " + std::to_string(static_cast<int>(100 * kScreenedShare)) +
+         " % of its budget gets Ipopt multistart (" + std::to_string(options.starts) + " starts" +
+         (signs ? " per sign" : "") + ") from the screened points and its witnesses, then searches on "
+         "(status says which ran)";
 }
 
 std::string Collapsed(const BranchAndBoundResult& r) {
@@ -293,7 +382,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   families[3].name = "coriolis";
   families[3].objectives = MakeCoriolisObjectives(robot);
   families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
-  families[3].always_ipopt = true;  // the search bounds φ ≥ k_c; k_c's attained side is Ipopt's
+  families[3].sphere = true;
 
   // The sound side. Unlimited revolute joints spanning a whole period are searched over
   // [lo, lo + 2π] rounded up, so the domain covers the circle and periodicity applies.
@@ -308,11 +397,13 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
       }
     }
   }
+  for (Family& family : families) {
+    family.periodic = periodic;
+    family.domain = family.sphere ? CoriolisDomain(domain, &family.periodic) : domain;
+  }
   const std::vector<Eigen::VectorXd> candidates = Candidates(user_box, options.screening_points);
   std::mutex progress_mutex, ipopt_mutex;
   ExtremumSolver solver;  // not thread-safe: used under ipopt_mutex
-  double coriolis_lower = 0.0;
-  Eigen::VectorXd coriolis_witness;
   auto search = [&](Family& family, double budget) {
     UpwardRounding rounding;
     SeedFromIpopt(&family, n);
@@ -325,7 +416,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
         progress(family.name, left, gap);
       };
     }
-    family.result = MaximizeOverBox(*family.objectives, domain, periodic, family.initial_lower,
+    family.result = MaximizeOverBox(*family.objectives, family.domain, family.periodic, family.initial_lower,
                                     family.initial_witness, bb);
     family.search_seconds += family.result.seconds;
   };
@@ -336,13 +427,17 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     const auto begin = std::chrono::steady_clock::now();
     RunIpopt(robot, user_box, options, candidates, solver, false, &family);
     search(family, kScreenedShare * budget);
-    if (!family.result.time_limit_hit && !family.always_ipopt) return;
+    if (!family.result.time_limit_hit) {
+      if (options.polish) {
+        std::lock_guard<std::mutex> lock(ipopt_mutex);
+        Polish(robot, user_box, candidates, solver, &family);
+      }
+      return;
+    }
     std::vector<Eigen::VectorXd> witnesses;
     for (const Eigen::VectorXd& w : family.result.witness) {
-      if (w.size() != n) continue;
-      Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
-      point.head(n) = w;
-      witnesses.push_back(point);
+      Eigen::VectorXd point = ProgramPoint(family, w, n);
+      if (point.size() > 0) witnesses.push_back(std::move(point));
     }
     family.ipopt_points.clear();
     {
@@ -363,25 +458,6 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
       run(families[f], left / static_cast<double>(families.size() - f));
     }
   }
-  {
-    UpwardRounding rounding;
-    // k_c's attained side: ‖(xᵀΓ[k]x)_k‖ / ‖x‖² at every Ipopt point and the search's witness.
-    for (const Eigen::VectorXd& point : families[3].ipopt_points) {
-      const double value = CoriolisConstantAttained(robot, point.head(n), point.tail(n));
-      if (value > coriolis_lower) {
-        coriolis_lower = value;
-        coriolis_witness = point.head(n);
-      }
-    }
-    if (families[3].result.witness[0].size() == n) {
-      const double value = CoriolisConstantAttained(robot, families[3].result.witness[0]);
-      if (value > coriolis_lower) {
-        coriolis_lower = value;
-        coriolis_witness = families[3].result.witness[0];
-      }
-    }
-  }
-
   JointSpaceBounds out;
   out.robot_name = robot.name;
   out.model_hash = models::ModelHash(robot);
@@ -422,16 +498,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   out.inertia_eigen_min = FromSearch(m, static_cast<int>(pairs.size()) + 1, ipopt_unit + " of −vᵀMv over (q, unit v)" + eig, true);
 
   const Family& c = families[3];
-  Enclosure& kc = out.coriolis_constant;
-  kc.lower = coriolis_lower;
-  kc.upper = c.result.upper[0];
-  kc.witness = coriolis_witness;
-  kc.method = ipopt_unit + " of ‖(xᵀΓ[k]x)_k‖² over (q, unit x) (= k_c(q)² since every Γ[k] is symmetric) + interval branch-and-bound of φ(q) = sqrt(Σ_k ‖Γ[k](q)‖₂²) ≥ k_c(q) (Cauchy–Schwarz), Γ in mean-value form from interval Jets; part of the gap is that relaxation's" + Collapsed(c.result);
-  kc.status = c.status[0];
-  kc.gap = RelativeGap(kc.lower, kc.upper);
-  kc.reached_gap = c.result.reached_gap[0];
-  kc.boxes = c.result.boxes;
-  kc.seconds = c.ipopt_seconds + c.search_seconds;
+  out.coriolis_constant = FromSearch(c, 0, ipopt_unit + " of ‖(xᵀΓ[k]x)_k‖² over (q, unit x) + interval branch-and-bound over (q, θ), x(θ) the unit vector in hyperspherical angles over half the sphere, of ‖(x(θ)ᵀΓ[k](q)x(θ))_k‖ (= k_c: the norm of the symmetric bilinear map (x, y) ↦ C(q, x)y is attained at x = y), y and ‖y‖² in mean-value form with Γ and ∂Γ/∂q from interval Jets, capped by sqrt(Σ_k ‖Γ[k]‖₂²) (Cauchy–Schwarz)" + Collapsed(c.result), false);
 
   for (const Family& family : families) out.time_limit_hit = out.time_limit_hit || family.result.time_limit_hit;
   out.seconds = Seconds(start);

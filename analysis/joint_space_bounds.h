@@ -20,6 +20,11 @@ struct BoundsOptions {
   int starts{3};            ///< Ipopt starts per program (per sign for |f|): best screened points
   int screening_points{128}; ///< Halton points (plus up to 128 box corners) ranked to pick the starts
   int threads{1};           ///< > 1: the four branch-and-bound searches run concurrently
+  /// After a search settles, one Ipopt solve per quantity from its witness raises the attained
+  /// side to a local maximum. Off by default: the attained side is then the best screened
+  /// point or box centre, already within rel_gap of the sound side, and on cicese-2dof the
+  /// solves cost more than the searches (bench/bounds_bench.cc measures both).
+  bool polish{false};
   template <typename Archive>
   void Serialize(Archive& a) {
     a("rel_gap", rel_gap);
@@ -27,6 +32,7 @@ struct BoundsOptions {
     a("starts", starts);
     a("screening_points", screening_points);
     a("threads", threads);
+    a("polish", polish);
   }
 };
 

@@ -88,12 +88,13 @@ void Report(benchmark::State& state, const analysis::JointSpaceBounds& b) {
 }
 
 void AllBounds(benchmark::State& state, const std::string& robot_name, double time_limit, int grid_joint,
-               long grid_points, long grid_cap) {
+               long grid_points, long grid_cap, bool polish = false) {
   const models::RobotModel<double> robot = models::LoadRobot(robot_name);
   const models::JointBox box = models::DefaultJointBox(robot);
   analysis::BoundsOptions options;
   options.rel_gap = 1e-3;
   options.time_limit = time_limit;
+  options.polish = polish;
   analysis::JointSpaceBounds bounds;
   for (auto _ : state) {
     bounds = analysis::ComputeJointSpaceBounds(robot, box, options);
@@ -118,6 +119,13 @@ void AllBounds(benchmark::State& state, const std::string& robot_name, double ti
 
 void BM_CiceseAllBounds(benchmark::State& state) { AllBounds(state, "cicese-2dof", 60.0, 0, 1L << 18, 1L << 22); }
 BENCHMARK(BM_CiceseAllBounds)->Unit(benchmark::kMillisecond);
+
+/// The same with BoundsOptions::polish: one Ipopt solve per bound after each search settles;
+/// its ratio to BM_CiceseAllBounds is what the polish costs, kc_lower what it gains.
+void BM_CiceseAllBoundsPolished(benchmark::State& state) {
+  AllBounds(state, "cicese-2dof", 60.0, 0, 1L << 18, 1L << 22, true);
+}
+BENCHMARK(BM_CiceseAllBoundsPolished)->Unit(benchmark::kMillisecond);
 
 /// iiwa14: every bound at rel-gap 1e-3 with the 60 s budget, one iteration.
 void BM_Iiwa14AllBounds(benchmark::State& state) { AllBounds(state, "iiwa14", 60.0, 1, 1L << 16, 1L << 20); }

@@ -61,7 +61,8 @@ nlohmann::json ToJson(const analysis::JointSpaceBounds& b) {
   j["box"] = nlohmann::json::array();
   for (int i = 0; i < b.box.lower.size(); ++i) j["box"].push_back({b.box.lower[i], b.box.upper[i]});
   j["options"] = {{"rel_gap", b.options.rel_gap}, {"time_limit", b.options.time_limit},
-                  {"starts", b.options.starts}, {"screening_points", b.options.screening_points}};
+                  {"starts", b.options.starts}, {"screening_points", b.options.screening_points},
+                  {"polish", b.options.polish}};
   j["gravity_jacobian_abs_max"] = ToJson(b.gravity_jacobian_abs_max);
   j["gravity_jacobian_row_sum"] = ToJson(b.gravity_jacobian_row_sum);
   j["gravity_jacobian_row_sum_note"] = "a sum of per-entry maxima (Meza eq. 10), not the maximum of a sum";
@@ -136,6 +137,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--threads", arguments->options.threads, "run the four searches concurrently when > 1")->capture_default_str();
   command->add_flag("--json", arguments->json, "print one JSON document");
   command->add_flag("--no-cache", arguments->no_cache, "compute even when a cached result exists");
+  command->add_flag("--polish", arguments->options.polish, "after a search settles, raise its attained side by one Ipopt solve per bound");
   command->callback([arguments, exit_code] {
     const models::RobotModel<double> robot = models::LoadRobot(arguments->robot);
     const models::JointBox box = arguments->box.empty() ? models::DefaultJointBox(robot)

@@ -2,6 +2,7 @@
 /// soundness and attainment against dense samples on every catalog robot, bad input.
 
 #include "analysis/joint_space_bounds.h"
+#include "analysis/bound_objectives.h"
 
 #include <cmath>
 #include <random>
@@ -81,6 +82,28 @@ struct CiceseClosedForm {
   }
 };
 
+// k_c on CICESE. Only ∂M/∂q2 is non-zero: ∂M11/∂q2 = 2h, ∂M12/∂q2 = h, ∂M22/∂q2 = 0 with
+// h(q2) = −β sin q2, so Γ[k](i, j) = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k) gives
+//   Γ[1] = h [[0, 1], [1, 1]], Γ[2] = h [[−1, 0], [0, 0]]
+// (C = h [[q̇2, q̇1 + q̇2], [−q̇1, 0]], the textbook form). The norm of a symmetric bilinear
+// map is attained at x = y, so k_c(q) = |h(q2)| κ with κ = max_{|x|=1} ‖(2 x1 x2 + x2², −x1²)‖.
+// With x = (cos t, sin t) and σ = 2t: y1 = sin σ + (1 − cos σ)/2, y2 = −(1 + cos σ)/2 and
+//   ‖y‖² = F(σ) = 3/2 − cos²σ / 2 + sin σ − sin σ cos σ,
+//   F′(σ) = sin σ cos σ + cos σ − cos 2σ,  F″(σ) = cos 2σ − sin σ + 2 sin 2σ.
+// The global maximum of F on [0, 2π) is the root of F′ near σ = 1.95 (checked on a grid), so
+// κ = sqrt(F(σ*)) = 1.64449, and k_c = β κ · max |sin q2| over the box.
+double CiceseCoriolisFactor() {
+  auto F = [](double x) { return 1.5 - 0.5 * std::cos(x) * std::cos(x) + std::sin(x) - std::sin(x) * std::cos(x); };
+  double sigma = 1.95;
+  for (int newton = 0; newton < 20; ++newton) {
+    const double d1 = std::sin(sigma) * std::cos(sigma) + std::cos(sigma) - std::cos(2 * sigma);
+    const double d2 = std::cos(2 * sigma) - std::sin(sigma) + 2 * std::sin(2 * sigma);
+    sigma -= d1 / d2;
+  }
+  for (double x = 0.0; x < 2 * M_PI; x += 1e-4) EXPECT_LE(F(x), F(sigma) * (1 + 1e-15));
+  return std::sqrt(F(sigma));
+}
+
 void ExpectEncloses(const Enclosure& e, double truth, double max_gap, const std::string& what) {
   SCOPED_TRACE(what);
   EXPECT_LE(e.lower, truth);
@@ -120,19 +143,9 @@ TEST(JointSpaceBounds, CiceseEnclosesTheClosedFormsWithinGap1e4) {
   // k_g = max ‖∂g/∂q‖₂: at q = 0 the matrix [[a+b, b],[b, b]] has the largest norm.
   const Eigen::Matrix2d G0{{cf.a + cf.b, cf.b}, {cf.b, cf.b}};
   ExpectEncloses(b.gravity_lipschitz, G0.operatorNorm(), 1e-4, "k_g");
-  // k_c: Γ[1] = h [[0, 1], [1, 1]], Γ[2] = h [[−1, 0], [0, 0]] with h = −β sin q2, so
-  // k_c = β max_θ sqrt((sin 2θ + sin² θ)² + cos⁴ θ) (the symmetric bilinear map's norm is
-  // attained at x = y); the sound side bounds sqrt(Σ‖Γ[k]‖²) = β sqrt(φ² + 1), φ the golden ratio.
-  double kc = 0.0;
-  for (double t = 0.0; t < M_PI; t += 1e-5) {
-    const double s = std::sin(t), c = std::cos(t);
-    kc = std::max(kc, cf.beta * std::sqrt(std::pow(2 * s * c + s * s, 2) + std::pow(c, 4)));
-  }
-  const double relaxed = cf.beta * std::sqrt(std::pow((1 + std::sqrt(5.0)) / 2, 2) + 1);
-  EXPECT_LE(b.coriolis_constant.lower, kc * (1 + 1e-8));  // the grid's step is 1e-5
-  EXPECT_GE(b.coriolis_constant.lower, kc * (1 - 1e-6));
-  EXPECT_GE(b.coriolis_constant.upper, relaxed * (1 - 1e-12));
-  EXPECT_LE(b.coriolis_constant.upper, relaxed * (1 + 1e-4));
+  const double kc = cf.beta * CiceseCoriolisFactor();  // |h| ≤ β, attained at q2 = ±π/2
+  EXPECT_NEAR(kc, 0.137821, 5e-7);                    // printed to 6 digits
+  ExpectEncloses(b.coriolis_constant, kc, 1e-4, "k_c");
   EXPECT_EQ(b.inertia_eigen_min.extreme, Extreme::kMinimum);
   EXPECT_EQ(b.inertia_eigen_min.witness.size(), 2);
 }
@@ -161,6 +174,8 @@ TEST(JointSpaceBounds, CiceseRestrictedBoxGivesTheRestrictedClosedForm) {
   for (double q2 = 0.3; q2 <= 0.9; q2 += 1e-4) g1 = std::max(g1, cf.a * std::sin(1.0) + cf.b * std::sin(1.0 + q2));
   EXPECT_LE(b.gravity_abs_max[0].lower, g1 * (1 + 1e-9));
   EXPECT_GE(b.gravity_abs_max[0].upper, g1 * (1 - 1e-9));
+  // k_c = β κ max |sin q2| = β κ sin 0.9 on q2 ∈ [0.3, 0.9].
+  ExpectEncloses(b.coriolis_constant, cf.beta * CiceseCoriolisFactor() * std::sin(0.9), 1e-5, "k_c");
 }
 
 TEST(JointSpaceBounds, PendulumMatchesItsExactClosedForms) {
@@ -252,6 +267,7 @@ TEST(JointSpaceBounds, CatalogRobotsAreSoundAndAttainedOnDenseSamples) {
     SCOPED_TRACE(name);
     const RobotModel<double> robot = models::LoadRobot(name);
     BoundsOptions options;
+    options.polish = true;  // attainment to 1e-9 needs the attained side at a local maximum
     // Seven-joint arms get a short budget: the bounds stay sound, only looser.
     if (robot.dof() > 2) {
       options.time_limit = 2.0;
@@ -259,6 +275,32 @@ TEST(JointSpaceBounds, CatalogRobotsAreSoundAndAttainedOnDenseSamples) {
       options.screening_points = 32;
     }
     ExpectSoundAndAttained(robot, options, robot.dof() > 2 ? 300 : 20000);
+  }
+}
+
+// The Coriolis search covers the sphere: every unit v (up to sign) has angles inside
+// CoriolisDomain, and x(θ) gives v back (to round-off, 1e-12).
+TEST(CoriolisDomain, AnglesOfEveryUnitVectorLieInsideAndMapBack) {
+  std::mt19937 rng(42);
+  for (int n = 1; n <= 7; ++n) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    std::vector<bool> periodic(n, false);
+    const Box q{Eigen::VectorXd::Constant(n, -1.0), Eigen::VectorXd::Constant(n, 1.0)};
+    const Box domain = CoriolisDomain(q, &periodic);
+    ASSERT_EQ(domain.lower.size(), 2 * n - 1);
+    ASSERT_EQ(periodic.size(), static_cast<size_t>(2 * n - 1));
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd v(n);
+      for (int j = 0; j < n; ++j) v[j] = std::normal_distribution<double>()(rng);
+      v.normalize();
+      const Eigen::VectorXd theta = AnglesFromUnitVector(v);
+      for (int l = 0; l < n - 1; ++l) {
+        EXPECT_GE(theta[l], domain.lower[n + l]);
+        EXPECT_LE(theta[l], domain.upper[n + l]);
+      }
+      const Eigen::VectorXd x = UnitVectorFromAngles(theta);
+      EXPECT_NEAR(std::abs(x.dot(v)), 1.0, 1e-12);
+    }
   }
 }
 
