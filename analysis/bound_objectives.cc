@@ -32,6 +32,7 @@ bool IsExactly(const IntervalJet<N>& x, double v) {
 #include "models/coriolis_impl.h"
 #include "models/gravity_impl.h"
 #include "models/local_frame_gravity_impl.h"
+#include "models/local_frame_inertia_impl.h"
 
 namespace robocert::analysis {
 
@@ -120,6 +121,8 @@ class JetKernel {
   /// ∂g/∂q over the box (natural enclosure) and its derivatives d[k] = ∂(∂g/∂q)/∂q_k.
   virtual void GravityJacobian(const Box& box, MatrixX<Interval>* value,
                                std::vector<MatrixX<Interval>>* d) const = 0;
+  /// M over the box (natural enclosure, local frames) and its derivatives d[k] = ∂M/∂q_k.
+  virtual void Inertia(const Box& box, MatrixX<Interval>* value, std::vector<MatrixX<Interval>>* d) const = 0;
   /// Γ[k] over the box and derivatives d[m][k] = ∂Γ[k]/∂q_m.
   virtual void Christoffel(const Box& box, std::vector<MatrixX<Interval>>* value,
                            std::vector<std::vector<MatrixX<Interval>>>* d) const = 0;
@@ -140,6 +143,18 @@ class JetKernelN : public JetKernel {
       for (int j = 0; j < n_; ++j) {
         (*value)(i, j) = G(i, j).a;
         for (int k = 0; k < n_; ++k) (*d)[k](i, j) = G(i, j).v[k];
+      }
+    }
+  }
+
+  void Inertia(const Box& box, MatrixX<Interval>* value, std::vector<MatrixX<Interval>>* d) const override {
+    const MatrixX<IntervalJet<N>> M = models::LocalFrameInertia(robot_, Seeds(box));
+    value->resize(n_, n_);
+    d->assign(n_, MatrixX<Interval>(n_, n_));
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j < n_; ++j) {
+        (*value)(i, j) = M(i, j).a;
+        for (int k = 0; k < n_; ++k) (*d)[k](i, j) = M(i, j).v[k];
       }
     }
   }
@@ -220,8 +235,10 @@ class GravityObjectives : public BoxObjectives {
     const VectorX<Interval> qb = BoxIntervals(box);
     const VectorX<Interval> d = Offsets(box, c);
     const VectorX<Interval> gc = models::LocalFrameGravity(robot_I_, Points(c));
-    const VectorX<Interval> gn = models::LocalFrameGravity(robot_I_, qb);
-    const MatrixX<Interval> G = models::LocalFrameGravityJacobian(robot_I_, qb);
+    // One kinematic pass over the box gives both the natural g and the interval ∂g/∂q.
+    const models::local_frame::GravityTerms<Interval> terms = models::local_frame::Terms(robot_I_, qb);
+    const VectorX<Interval> gn = models::local_frame::GravityFromTerms(robot_I_, terms);
+    const MatrixX<Interval> G = models::local_frame::GravityJacobianFromTerms(robot_I_, terms);
     std::vector<Interval> df(n_);
     for (int i = 0; i < n_; ++i) {
       if (!active[i]) continue;
@@ -317,18 +334,23 @@ class GravityJacobianObjectives : public BoxObjectives {
 class InertiaObjectives : public BoxObjectives {
  public:
   explicit InertiaObjectives(const RobotModel<double>& robot)
-      : robot_(robot), robot_I_(robot.Cast<Interval>()), n_(robot.dof()), pairs_(UpperTriangle(n_)) {}
+      : robot_(robot),
+        robot_I_(robot.Cast<Interval>()),
+        kernel_(MakeJetKernel(robot)),
+        n_(robot.dof()),
+        pairs_(UpperTriangle(n_)) {}
   int count() const override { return static_cast<int>(pairs_.size()) + 2; }
   std::vector<bool> StructurallyIrrelevant() const override { return InertiaIrrelevant(robot_); }
 
   void Bound(const Box& box, const std::vector<char>& active,
              std::vector<ObjectiveBound>* out) const override {
     const Eigen::VectorXd c = BoxCentre(box);
-    const VectorX<Interval> qb = BoxIntervals(box);
     const VectorX<Interval> d = Offsets(box, c);
-    const MatrixX<Interval> Mc = models::Inertia(robot_I_, Points(c));
-    const MatrixX<Interval> Mn = models::Inertia(robot_I_, qb);
-    const std::vector<MatrixX<Interval>> D = models::InertiaDerivatives(robot_I_, qb);
+    // Local link frames (local_frame_inertia.h): the base-frame form blows up on long chains.
+    const MatrixX<Interval> Mc = models::LocalFrameInertia(robot_I_, Points(c));
+    MatrixX<Interval> Mn;
+    std::vector<MatrixX<Interval>> D;
+    kernel_->Inertia(box, &Mn, &D);
     MatrixX<Interval> F(n_, n_);
     for (int i = 0; i < n_; ++i) {
       for (int j = 0; j < n_; ++j) {
@@ -357,7 +379,7 @@ class InertiaObjectives : public BoxObjectives {
   }
 
   void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const override {
-    const MatrixX<Interval> M = models::Inertia(robot_I_, Points(q));
+    const MatrixX<Interval> M = models::LocalFrameInertia(robot_I_, Points(q));
     out->resize(count());
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p)
       (*out)[p] = Mignitude(M(pairs_[p].first, pairs_[p].second));
@@ -368,6 +390,7 @@ class InertiaObjectives : public BoxObjectives {
  private:
   const RobotModel<double>& robot_;
   RobotModel<Interval> robot_I_;
+  std::unique_ptr<JetKernel> kernel_;
   int n_;
   std::vector<std::pair<int, int>> pairs_;
 };

@@ -27,7 +27,7 @@ std::unique_ptr<BoxObjectives> MakeGravityObjectives(const models::RobotModel<do
 std::unique_ptr<BoxObjectives> MakeGravityJacobianObjectives(const models::RobotModel<double>& robot);
 
 /// |M_ij| for (i, j) in UpperTriangle(n), then λ_max(M), then −λ_min(M) [kg·m²];
-/// derivatives from InertiaDerivatives.
+/// M and ∂M/∂q from interval Jets of LocalFrameInertia.
 std::unique_ptr<BoxObjectives> MakeInertiaObjectives(const models::RobotModel<double>& robot);
 
 /// One objective over CoriolisDomain: f(q, θ) = ‖y‖ with y_k = x(θ)ᵀ Γ[k](q) x(θ), whose

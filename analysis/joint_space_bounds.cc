@@ -484,7 +484,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
         "sum of per-entry maxima Σ_j max_q |∂g_i/∂q_j| (Meza eq. (10): a sum of maxima, each at its own configuration, not the maximum of a sum)"));
 
   const Family& m = families[2];
-  const std::string m_method = ipopt_signs + " of ±M_ij + interval branch-and-bound, mean-value form with the closed-form interval ∂M/∂q" + Collapsed(m.result);
+  const std::string m_method = ipopt_signs + " of ±M_ij + interval branch-and-bound, mean-value form with M(q) in local link frames (composite rigid bodies) and ∂M/∂q from interval Jets of it" + Collapsed(m.result);
   out.inertia_abs_max.assign(n, std::vector<Enclosure>(n));
   for (size_t p = 0; p < pairs.size(); ++p) {
     const auto [i, j] = pairs[p];
@@ -493,7 +493,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   for (int i = 0; i < n; ++i)
     out.inertia_row_sum.push_back(SumOfExtremes(out.inertia_abs_max[i],
         "sum of per-entry maxima Σ_j max_q |M_ij(q)| (Meza eqs. (11), (12): a sum of maxima, not the maximum of a sum)"));
-  const std::string eig = " + interval branch-and-bound on M(q) in mean-value form, eigenvalue bound λ(M_c) ∓ ρ(M_r) ≤ ‖M_r‖∞ (Rohn/Weyl) with λ(M_c) verified by interval LDLᵀ" + Collapsed(m.result);
+  const std::string eig = " + interval branch-and-bound on M(q) (local link frames) in mean-value form, eigenvalue bound λ(M_c) ∓ ρ(M_r) ≤ ‖M_r‖∞ (Rohn/Weyl) with λ(M_c) verified by interval LDLᵀ" + Collapsed(m.result);
   out.inertia_eigen_max = FromSearch(m, static_cast<int>(pairs.size()), ipopt_unit + " of vᵀMv over (q, unit v)" + eig, false);
   out.inertia_eigen_min = FromSearch(m, static_cast<int>(pairs.size()) + 1, ipopt_unit + " of −vᵀMv over (q, unit v)" + eig, true);
 

@@ -54,21 +54,19 @@ GravityTerms<T> Terms(const RobotModel<T>& robot, const VectorX<T>& q) {
   return t;
 }
 
-}  // namespace local_frame
-
+/// g from the terms of one pass (for callers that need g and ∂g/∂q at the same q).
 template <typename T>
-VectorX<T> LocalFrameGravity(const RobotModel<T>& robot, const VectorX<T>& q) {
+VectorX<T> GravityFromTerms(const RobotModel<T>& robot, const GravityTerms<T>& t) {
   const int n = robot.dof();
-  const local_frame::GravityTerms<T> t = local_frame::Terms(robot, q);
   VectorX<T> g(n);
   for (int j = 0; j < n; ++j) g[j] = -t.w[j].dot(t.gamma[j]);
   return g;
 }
 
+/// ∂g/∂q from the terms of one pass.
 template <typename T>
-MatrixX<T> LocalFrameGravityJacobian(const RobotModel<T>& robot, const VectorX<T>& q) {
+MatrixX<T> GravityJacobianFromTerms(const RobotModel<T>& robot, const GravityTerms<T>& t) {
   const int n = robot.dof();
-  const local_frame::GravityTerms<T> t = local_frame::Terms(robot, q);
   MatrixX<T> G(n, n);
   for (int b = n - 1; b >= 0; --b) {
     Vector3<T> v = t.w[b];  // R_{a,b} w_b, for a = b, b − 1, …, 0
@@ -80,6 +78,18 @@ MatrixX<T> LocalFrameGravityJacobian(const RobotModel<T>& robot, const VectorX<T
     }
   }
   return G;
+}
+
+}  // namespace local_frame
+
+template <typename T>
+VectorX<T> LocalFrameGravity(const RobotModel<T>& robot, const VectorX<T>& q) {
+  return local_frame::GravityFromTerms(robot, local_frame::Terms(robot, q));
+}
+
+template <typename T>
+MatrixX<T> LocalFrameGravityJacobian(const RobotModel<T>& robot, const VectorX<T>& q) {
+  return local_frame::GravityJacobianFromTerms(robot, local_frame::Terms(robot, q));
 }
 
 }  // namespace robocert::models

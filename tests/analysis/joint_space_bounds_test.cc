@@ -104,10 +104,13 @@ double CiceseCoriolisFactor() {
   return std::sqrt(F(sigma));
 }
 
+/// The closed forms are evaluated in double, so `truth` carries round-off (a few ulp) that a
+/// tight enclosure of the exact value can exceed: 1e-13 relative slack, far below every gap.
 void ExpectEncloses(const Enclosure& e, double truth, double max_gap, const std::string& what) {
   SCOPED_TRACE(what);
-  EXPECT_LE(e.lower, truth);
-  EXPECT_GE(e.upper, truth);
+  const double roundoff = 1e-13 * std::abs(truth);
+  EXPECT_LE(e.lower, truth + roundoff);
+  EXPECT_GE(e.upper, truth - roundoff);
   EXPECT_LE(e.gap, max_gap) << "[" << e.lower << ", " << e.upper << "]";
 }
 
@@ -238,23 +241,24 @@ void ExpectSoundAndAttained(const RobotModel<double>& robot, const BoundsOptions
   const int n = robot.dof();
   const double tol = 1e-9;
   // The sample is evaluated in double about the base origin, so an entry that is exactly zero
-  // (e.g. g_1 and ∂g/∂q_1 of an arm whose first axis is vertical) comes out as ~1e-15 while the
-  // local-frame interval evaluation proves 0: allow that much round-off in the sample, no more.
+  // (e.g. g_1 and ∂g/∂q_1 of an arm whose first axis is vertical, M_67 of iiwa14) comes out as
+  // ~1e-15 while the local-frame interval evaluation proves 0, and a constant entry (M_22 of
+  // cicese) carries a few ulp: allow that much round-off in the sample, no more.
   const double roundoff = 1e-12;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       SCOPED_TRACE("entry " + std::to_string(i) + "," + std::to_string(j));
       EXPECT_LE(s.gravity_jacobian_abs(i, j), b.gravity_jacobian_abs_max[i][j].upper + roundoff);
       EXPECT_GE(b.gravity_jacobian_abs_max[i][j].lower, s.gravity_jacobian_abs(i, j) - tol);
-      EXPECT_LE(s.inertia_abs(i, j), b.inertia_abs_max[i][j].upper);
+      EXPECT_LE(s.inertia_abs(i, j), b.inertia_abs_max[i][j].upper + roundoff);
       EXPECT_GE(b.inertia_abs_max[i][j].lower, s.inertia_abs(i, j) - tol);
     }
     EXPECT_LE(s.gravity_abs[i], b.gravity_abs_max[i].upper + roundoff);
     EXPECT_GE(b.gravity_abs_max[i].lower, s.gravity_abs[i] - tol);
   }
-  EXPECT_GE(s.eigen_min, b.inertia_eigen_min.lower);
+  EXPECT_GE(s.eigen_min, b.inertia_eigen_min.lower - roundoff);
   EXPECT_LE(b.inertia_eigen_min.upper, s.eigen_min + tol);
-  EXPECT_LE(s.eigen_max, b.inertia_eigen_max.upper);
+  EXPECT_LE(s.eigen_max, b.inertia_eigen_max.upper + roundoff);
   EXPECT_GE(b.inertia_eigen_max.lower, s.eigen_max - tol);
   EXPECT_LE(s.lipschitz, b.gravity_lipschitz.upper);
   EXPECT_GE(b.gravity_lipschitz.lower, s.lipschitz - tol);

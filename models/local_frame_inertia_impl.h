@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// Bodies of the templates in local_frame_inertia.h. Include only from .cc files that
+/// instantiate them.
+
+#include "models/kinematics_impl.h"
+#include "models/local_frame_inertia.h"
+
+namespace robocert::models {
+
+namespace local_frame {
+
+/// Mass, first moment h = m c and rotational inertia Ī about a frame's origin, in that frame.
+template <typename T>
+struct BodyInertia {
+  T mass;
+  Vector3<T> h;      ///< [kg·m]
+  Matrix3<T> Ibar;   ///< [kg·m²]
+};
+
+/// The same body about the origin of frame A, in A, given B's orientation R and origin p in A:
+/// Ī_A = R Ī_B Rᵀ + m (|p|² 1 − p pᵀ) + 2 (p · u) 1 − p uᵀ − u pᵀ, u = R h_B.
+template <typename T>
+BodyInertia<T> ToParent(const BodyInertia<T>& b, const Matrix3<T>& R, const Vector3<T>& p) {
+  const Vector3<T> u = R * b.h;
+  const Matrix3<T> Rt = R.transpose();
+  Matrix3<T> I = R * b.Ibar * Rt;
+  const T pu = p.dot(u), pp = p.dot(p);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      I(r, c) += -b.mass * p[r] * p[c] - p[r] * u[c] - u[r] * p[c];
+    }
+    I(r, r) += b.mass * pp + T(2.0) * pu;
+  }
+  return {b.mass, Vector3<T>(u + p * b.mass), I};
+}
+
+}  // namespace local_frame
+
+template <typename T>
+MatrixX<T> LocalFrameInertia(const RobotModel<T>& robot, const VectorX<T>& q) {
+  using local_frame::BodyInertia;
+  const int n = robot.dof();
+  std::vector<Matrix3<T>> R(n);  // R_{j−1,j}
+  std::vector<Vector3<T>> p(n);  // origin of L_j in L_{j−1}
+  for (int j = 1; j < n; ++j) {  // j = 0 (the base's placement of link 0) never matters
+    const Joint<T>& joint = robot.joints[j];
+    if (joint.type == JointType::kRevolute) {
+      R[j] = joint.R_PJ * AxisRotation(joint.axis, q[j]);
+      p[j] = joint.p_PJ;
+    } else {
+      R[j] = joint.R_PJ;
+      p[j] = joint.p_PJ + joint.R_PJ * (joint.axis * q[j]);
+    }
+  }
+  std::vector<BodyInertia<T>> composite(n);
+  for (int j = n - 1; j >= 0; --j) {
+    const LinkInertial<T>& link = robot.links[j];
+    const Vector3<T>& c = link.com;
+    BodyInertia<T> body{link.mass, Vector3<T>(c * link.mass),
+                        Matrix3<T>(link.inertia + (Matrix3<T>::Identity() * c.squaredNorm() - c * c.transpose()) * link.mass)};
+    if (j + 1 < n) {
+      const BodyInertia<T> child = local_frame::ToParent(composite[j + 1], R[j + 1], p[j + 1]);
+      body.mass += child.mass;
+      body.h += child.h;
+      body.Ibar += child.Ibar;
+    }
+    composite[j] = body;
+  }
+  MatrixX<T> M(n, n);
+  for (int j = 0; j < n; ++j) {
+    const BodyInertia<T>& b = composite[j];
+    const Vector3<T>& a = robot.joints[j].axis;
+    // Momentum (angular about the origin, linear) of the subtree moving with s_j.
+    Vector3<T> L, P;
+    if (robot.joints[j].type == JointType::kRevolute) {
+      L = b.Ibar * a;
+      P = a.cross(b.h);
+    } else {
+      L = b.h.cross(a);
+      P = a * b.mass;
+    }
+    for (int i = j; i >= 0; --i) {
+      if (i < j) {  // carry the force from L_{i+1} to L_i
+        P = R[i + 1] * P;
+        L = R[i + 1] * L + p[i + 1].cross(P);
+      }
+      const Vector3<T>& ai = robot.joints[i].axis;
+      M(i, j) = robot.joints[i].type == JointType::kRevolute ? T(ai.dot(L)) : T(ai.dot(P));
+      M(j, i) = M(i, j);
+    }
+  }
+  return M;
+}
+
+}  // namespace robocert::models
