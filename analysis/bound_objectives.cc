@@ -395,6 +395,16 @@ class InertiaObjectives : public BoxObjectives {
   std::vector<std::pair<int, int>> pairs_;
 };
 
+/// Γ[k](i, j) = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k) from D[i] = ∂M/∂q_i (coriolis.h).
+std::vector<MatrixX<Interval>> ChristoffelFromDerivatives(const std::vector<MatrixX<Interval>>& D) {
+  const int n = static_cast<int>(D.size());
+  std::vector<MatrixX<Interval>> gamma(n, MatrixX<Interval>(n, n));
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) gamma[k](i, j) = 0.5 * (D[i](k, j) + D[j](k, i) - D[k](i, j));
+  return gamma;
+}
+
 /// Upper bound of sqrt(Σ_k ‖Γ_k‖₂²) for interval slices Γ_k, rounded up.
 double SliceNormBound(const std::vector<MatrixX<Interval>>& gamma) {
   double sum = 0.0;
@@ -485,6 +495,12 @@ class CoriolisObjectives : public BoxObjectives {
     std::vector<MatrixX<Interval>> natural;
     std::vector<std::vector<MatrixX<Interval>>> dgamma;  // dgamma[m][k] = ∂Γ[k]/∂q_m over Q
     kernel_->Christoffel(q_box, &natural, &dgamma);
+    // Γ also from ∂M/∂q in local link frames (Jets of LocalFrameInertia): the base-frame
+    // natural enclosure blows up on long chains; the intersection keeps the better of both.
+    MatrixX<Interval> M_unused;
+    std::vector<MatrixX<Interval>> D;
+    kernel_->Inertia(q_box, &M_unused, &D);
+    const std::vector<MatrixX<Interval>> local = ChristoffelFromDerivatives(D);
     const std::vector<MatrixX<Interval>> gc = models::Christoffel(robot_I_, Points(c.head(n_)));
     std::vector<MatrixX<Interval>> gamma(n_, MatrixX<Interval>(n_, n_));
     for (int k = 0; k < n_; ++k) {
@@ -492,7 +508,7 @@ class CoriolisObjectives : public BoxObjectives {
         for (int j = 0; j < n_; ++j) {
           Interval f = gc[k](i, j);
           for (int m = 0; m < n_; ++m) f += dgamma[m][k](i, j) * d[m];
-          gamma[k](i, j) = Intersect(f, natural[k](i, j));
+          gamma[k](i, j) = Intersect(Intersect(f, natural[k](i, j)), local[k](i, j));
         }
       }
     }
