@@ -76,6 +76,41 @@ Interval Rayleigh(const MatrixX<Interval>& A, const Eigen::VectorXd& v) {
   return num / den;
 }
 
+/// Bisection steps of the factorisation bound: each halves the distance to λ_min(A_c).
+constexpr int kShiftSteps = 12;
+
+/// A − σI certainly positive definite (so λ_min(A') > σ for every symmetric A' in A).
+bool CertainlyAbove(const MatrixX<Interval>& A, double sigma) {
+  MatrixX<Interval> S = A;
+  for (int i = 0; i < A.rows(); ++i) S(i, i) = A(i, i) - Interval(sigma);
+  return CertainlyPositiveDefinite(S);
+}
+
+/// Raises a verified lower bound `low` of λ_min over A towards the estimate λ_min(A_c) by
+/// bisection on σ, each σ checked by an interval LDLᵀ of A − σI. Weyl's radius counts every
+/// entry's width at full weight; the factorisation sees that a wide coupling to a heavy joint
+/// barely moves the smallest eigenvalue (iiwa14's last link), so it is often much tighter.
+double RaiseByFactorisation(const MatrixX<Interval>& A, double low, double estimate) {
+  double lo = low, hi = estimate;
+  for (int step = 0; step < kShiftSteps && lo < hi; ++step) {
+    const double mid = lo + 0.5 * (hi - lo);
+    if (!(lo < mid && mid < hi)) break;
+    if (CertainlyAbove(A, mid)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+MatrixX<Interval> Negated(const MatrixX<Interval>& A) {
+  MatrixX<Interval> N(A.rows(), A.cols());
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < A.cols(); ++j) N(i, j) = -A(i, j);
+  return N;
+}
+
 }  // namespace
 
 double Mignitude(const Interval& x) {
@@ -95,16 +130,19 @@ Eigen::MatrixXd Midpoint(const MatrixX<Interval>& A) {
 
 bool CertainlyPositiveDefinite(const MatrixX<Interval>& A) {
   const int n = static_cast<int>(A.rows());
-  MatrixX<Interval> L(n, n);
-  VectorX<Interval> D(n);
+  // L(i, k) = S(i, k) / D[k] with S(i, k) the entry before the division (= L_ik D_k in exact
+  // arithmetic), and L_ik L_jk D_k enclosed by L(i, k) S(j, k): D[k] enters once, not twice,
+  // which keeps a heavy pivot's wide coupling from being counted twice (the Schur complement
+  // a − s²/d, not a − (s/d)² d).
+  MatrixX<Interval> L(n, n), S(n, n);
   for (int j = 0; j < n; ++j) {
     Interval d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
+    for (int k = 0; k < j; ++k) d -= L(j, k) * S(j, k);
     if (!(d.lower() > 0.0)) return false;
-    D[j] = d;
     for (int i = j + 1; i < n; ++i) {
       Interval s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * D[k];
+      for (int k = 0; k < j; ++k) s -= L(i, k) * S(j, k);
+      S(i, j) = s;
       L(i, j) = s / d;
     }
   }
@@ -114,13 +152,13 @@ bool CertainlyPositiveDefinite(const MatrixX<Interval>& A) {
 double LambdaMinLowerBound(const MatrixX<Interval>& A) {
   const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
   const double radius = RadiusNorm(A, C);
-  return -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
+  const double weyl = -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
+  const double estimate = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  return RaiseByFactorisation(A, weyl, estimate);
 }
 
 double LambdaMaxUpperBound(const MatrixX<Interval>& A) {
-  const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
-  const double radius = RadiusNorm(A, C);
-  return -VerifiedLambdaMin(-C) + radius;  // λ_max(C) = −λ_min(−C), plus ρ, rounded up
+  return -LambdaMinLowerBound(Negated(A));  // λ_max(A') = −λ_min(−A')
 }
 
 double SymmetricNormUpperBound(const MatrixX<Interval>& A) {

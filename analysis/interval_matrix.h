@@ -8,7 +8,9 @@
 /// matrix and |E| ≤ A_r entrywise; then |λ_k(A) − λ_k(A_c)| ≤ ‖E‖₂ ≤ ρ(A_r) ≤ ‖A_r‖_∞. The
 /// eigenvalues of the point matrix A_c are verified by an interval LDLᵀ factorisation of
 /// A_c − σI: if every pivot is certainly positive, λ_min(A_c) > σ. If verification fails,
-/// the Gershgorin bound is used instead. @pre every function runs inside an UpwardRounding scope.
+/// the Gershgorin bound is used instead. The λ_min bound is then raised by bisection on σ
+/// towards λ_min(A_c): σ is kept when an interval LDLᵀ of A − σI proves it (λ_max likewise,
+/// on −A). @pre every function runs inside an UpwardRounding scope.
 
 #include "models/scalars.h"
 

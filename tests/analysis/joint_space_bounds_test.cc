@@ -3,6 +3,7 @@
 
 #include "analysis/joint_space_bounds.h"
 #include "analysis/bound_objectives.h"
+#include "analysis/interval_matrix.h"
 
 #include <cmath>
 #include <random>
@@ -306,6 +307,51 @@ TEST(CoriolisDomain, AnglesOfEveryUnitVectorLieInsideAndMapBack) {
       EXPECT_NEAR(std::abs(x.dot(v)), 1.0, 1e-12);
     }
   }
+}
+
+// The eigenvalue bounds of interval_matrix.h hold for every symmetric member (sampled, with
+// the corners of each entry), and the factorisation step beats Weyl's radius on a heavy joint
+// widely coupled to a light one: A = [[10 ± 1, 2 ± 1], [2 ± 1, 1]] has min λ_min = 0 (the
+// Schur complement 1 − 3²/9 at the worst corner), while Weyl gives λ_min(A_c) − ‖A_r‖∞ =
+// 0.576 − 2 = −1.42.
+TEST(IntervalMatrix, EigenvalueBoundsHoldForEveryMemberAndFactorisationIsTighter) {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 5;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n), R = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        C(i, j) = C(j, i) = std::normal_distribution<double>()(rng) + (i == j ? 3.0 : 0.0);
+        R(i, j) = R(j, i) = 0.3 * std::uniform_real_distribution<double>()(rng);
+      }
+    }
+    double lmin = 0.0, lmax = 0.0;
+    {
+      UpwardRounding rounding;
+      MatrixX<Interval> A(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) A(i, j) = Interval(-(R(i, j) - C(i, j)), C(i, j) + R(i, j));
+      lmin = LambdaMinLowerBound(A);
+      lmax = LambdaMaxUpperBound(A);
+    }
+    for (int s = 0; s < 100; ++s) {
+      Eigen::MatrixXd B = C;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j <= i; ++j) {
+          const double u = s < 50 ? (std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0)
+                                  : std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+          B(i, j) = B(j, i) = C(i, j) + u * R(i, j);
+        }
+      }
+      const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(B).eigenvalues();
+      EXPECT_GE(eig[0], lmin - 1e-12) << trial;
+      EXPECT_LE(eig[n - 1], lmax + 1e-12) << trial;
+    }
+  }
+  UpwardRounding rounding;
+  MatrixX<Interval> A(2, 2);
+  A << Interval(9.0, 11.0), Interval(1.0, 3.0), Interval(1.0, 3.0), Interval(1.0);
+  EXPECT_GE(LambdaMinLowerBound(A), -1e-3);  // 12 bisection steps from Weyl's −1.4 towards 0.58
 }
 
 TEST(JointSpaceBounds, RejectsBadBoxesNamingTheField) {
