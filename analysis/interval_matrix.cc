@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -149,11 +150,21 @@ bool CertainlyPositiveDefinite(const MatrixX<Interval>& A) {
   return true;
 }
 
-double LambdaMinLowerBound(const MatrixX<Interval>& A) {
+namespace {
+
+/// Weyl's bound λ_min(C) − ρ and the estimate λ_min(C) of the midpoint C.
+std::pair<double, double> WeylLambdaMin(const MatrixX<Interval>& A) {
   const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
   const double radius = RadiusNorm(A, C);
   const double weyl = -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
   const double estimate = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  return {weyl, estimate};
+}
+
+}  // namespace
+
+double LambdaMinLowerBound(const MatrixX<Interval>& A) {
+  const auto [weyl, estimate] = WeylLambdaMin(A);
   return RaiseByFactorisation(A, weyl, estimate);
 }
 
@@ -162,7 +173,17 @@ double LambdaMaxUpperBound(const MatrixX<Interval>& A) {
 }
 
 double SymmetricNormUpperBound(const MatrixX<Interval>& A) {
-  return std::max(LambdaMaxUpperBound(A), -LambdaMinLowerBound(A));
+  // ‖A'‖₂ = max(λ_max, −λ_min): refine the side whose Weyl bound is larger first, and the other
+  // only if its Weyl bound still exceeds the refined one (each refinement is 12 LDLᵀ).
+  const MatrixX<Interval> N = Negated(A);
+  const auto [low_weyl, low_estimate] = WeylLambdaMin(A);  // λ_min ≥ low
+  const auto [top_weyl, top_estimate] = WeylLambdaMin(N);  // λ_max ≤ −top
+  if (-top_weyl >= -low_weyl) {
+    const double top = -RaiseByFactorisation(N, top_weyl, top_estimate);
+    return -low_weyl <= top ? top : std::max(top, -RaiseByFactorisation(A, low_weyl, low_estimate));
+  }
+  const double low = -RaiseByFactorisation(A, low_weyl, low_estimate);
+  return -top_weyl <= low ? low : std::max(low, -RaiseByFactorisation(N, top_weyl, top_estimate));
 }
 
 double SymmetricNormLowerBound(const MatrixX<Interval>& A) {
