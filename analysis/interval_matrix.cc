@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -76,6 +77,41 @@ Interval Rayleigh(const MatrixX<Interval>& A, const Eigen::VectorXd& v) {
   return num / den;
 }
 
+/// Bisection steps of the factorisation bound: each halves the distance to λ_min(A_c).
+constexpr int kShiftSteps = 12;
+
+/// A − σI certainly positive definite (so λ_min(A') > σ for every symmetric A' in A).
+bool CertainlyAbove(const MatrixX<Interval>& A, double sigma) {
+  MatrixX<Interval> S = A;
+  for (int i = 0; i < A.rows(); ++i) S(i, i) = A(i, i) - Interval(sigma);
+  return CertainlyPositiveDefinite(S);
+}
+
+/// Raises a verified lower bound `low` of λ_min over A towards the estimate λ_min(A_c) by
+/// bisection on σ, each σ checked by an interval LDLᵀ of A − σI. Weyl's radius counts every
+/// entry's width at full weight; the factorisation sees that a wide coupling to a heavy joint
+/// barely moves the smallest eigenvalue (iiwa14's last link), so it is often much tighter.
+double RaiseByFactorisation(const MatrixX<Interval>& A, double low, double estimate) {
+  double lo = low, hi = estimate;
+  for (int step = 0; step < kShiftSteps && lo < hi; ++step) {
+    const double mid = lo + 0.5 * (hi - lo);
+    if (!(lo < mid && mid < hi)) break;
+    if (CertainlyAbove(A, mid)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+MatrixX<Interval> Negated(const MatrixX<Interval>& A) {
+  MatrixX<Interval> N(A.rows(), A.cols());
+  for (int i = 0; i < A.rows(); ++i)
+    for (int j = 0; j < A.cols(); ++j) N(i, j) = -A(i, j);
+  return N;
+}
+
 }  // namespace
 
 double Mignitude(const Interval& x) {
@@ -95,36 +131,59 @@ Eigen::MatrixXd Midpoint(const MatrixX<Interval>& A) {
 
 bool CertainlyPositiveDefinite(const MatrixX<Interval>& A) {
   const int n = static_cast<int>(A.rows());
-  MatrixX<Interval> L(n, n);
-  VectorX<Interval> D(n);
+  // L(i, k) = S(i, k) / D[k] with S(i, k) the entry before the division (= L_ik D_k in exact
+  // arithmetic), and L_ik L_jk D_k enclosed by L(i, k) S(j, k): D[k] enters once, not twice,
+  // which keeps a heavy pivot's wide coupling from being counted twice (the Schur complement
+  // a − s²/d, not a − (s/d)² d).
+  MatrixX<Interval> L(n, n), S(n, n);
   for (int j = 0; j < n; ++j) {
     Interval d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k) * D[k];
+    for (int k = 0; k < j; ++k) d -= L(j, k) * S(j, k);
     if (!(d.lower() > 0.0)) return false;
-    D[j] = d;
     for (int i = j + 1; i < n; ++i) {
       Interval s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * D[k];
+      for (int k = 0; k < j; ++k) s -= L(i, k) * S(j, k);
+      S(i, j) = s;
       L(i, j) = s / d;
     }
   }
   return true;
 }
 
-double LambdaMinLowerBound(const MatrixX<Interval>& A) {
+namespace {
+
+/// Weyl's bound λ_min(C) − ρ and the estimate λ_min(C) of the midpoint C.
+std::pair<double, double> WeylLambdaMin(const MatrixX<Interval>& A) {
   const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
   const double radius = RadiusNorm(A, C);
-  return -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
+  const double weyl = -(-VerifiedLambdaMin(C) + radius);  // λ_min(C) − ρ, rounded down
+  const double estimate = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  return {weyl, estimate};
+}
+
+}  // namespace
+
+double LambdaMinLowerBound(const MatrixX<Interval>& A) {
+  const auto [weyl, estimate] = WeylLambdaMin(A);
+  return RaiseByFactorisation(A, weyl, estimate);
 }
 
 double LambdaMaxUpperBound(const MatrixX<Interval>& A) {
-  const Eigen::MatrixXd C = Symmetrised(Midpoint(A));
-  const double radius = RadiusNorm(A, C);
-  return -VerifiedLambdaMin(-C) + radius;  // λ_max(C) = −λ_min(−C), plus ρ, rounded up
+  return -LambdaMinLowerBound(Negated(A));  // λ_max(A') = −λ_min(−A')
 }
 
 double SymmetricNormUpperBound(const MatrixX<Interval>& A) {
-  return std::max(LambdaMaxUpperBound(A), -LambdaMinLowerBound(A));
+  // ‖A'‖₂ = max(λ_max, −λ_min): refine the side whose Weyl bound is larger first, and the other
+  // only if its Weyl bound still exceeds the refined one (each refinement is 12 LDLᵀ).
+  const MatrixX<Interval> N = Negated(A);
+  const auto [low_weyl, low_estimate] = WeylLambdaMin(A);  // λ_min ≥ low
+  const auto [top_weyl, top_estimate] = WeylLambdaMin(N);  // λ_max ≤ −top
+  if (-top_weyl >= -low_weyl) {
+    const double top = -RaiseByFactorisation(N, top_weyl, top_estimate);
+    return -low_weyl <= top ? top : std::max(top, -RaiseByFactorisation(A, low_weyl, low_estimate));
+  }
+  const double low = -RaiseByFactorisation(A, low_weyl, low_estimate);
+  return -top_weyl <= low ? low : std::max(low, -RaiseByFactorisation(N, top_weyl, top_estimate));
 }
 
 double SymmetricNormLowerBound(const MatrixX<Interval>& A) {

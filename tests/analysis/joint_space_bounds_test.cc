@@ -2,6 +2,8 @@
 /// soundness and attainment against dense samples on every catalog robot, bad input.
 
 #include "analysis/joint_space_bounds.h"
+#include "analysis/bound_objectives.h"
+#include "analysis/interval_matrix.h"
 
 #include <cmath>
 #include <random>
@@ -81,10 +83,35 @@ struct CiceseClosedForm {
   }
 };
 
+// k_c on CICESE. Only ∂M/∂q2 is non-zero: ∂M11/∂q2 = 2h, ∂M12/∂q2 = h, ∂M22/∂q2 = 0 with
+// h(q2) = −β sin q2, so Γ[k](i, j) = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k) gives
+//   Γ[1] = h [[0, 1], [1, 1]], Γ[2] = h [[−1, 0], [0, 0]]
+// (C = h [[q̇2, q̇1 + q̇2], [−q̇1, 0]], the textbook form). The norm of a symmetric bilinear
+// map is attained at x = y, so k_c(q) = |h(q2)| κ with κ = max_{|x|=1} ‖(2 x1 x2 + x2², −x1²)‖.
+// With x = (cos t, sin t) and σ = 2t: y1 = sin σ + (1 − cos σ)/2, y2 = −(1 + cos σ)/2 and
+//   ‖y‖² = F(σ) = 3/2 − cos²σ / 2 + sin σ − sin σ cos σ,
+//   F′(σ) = sin σ cos σ + cos σ − cos 2σ,  F″(σ) = cos 2σ − sin σ + 2 sin 2σ.
+// The global maximum of F on [0, 2π) is the root of F′ near σ = 1.95 (checked on a grid), so
+// κ = sqrt(F(σ*)) = 1.64449, and k_c = β κ · max |sin q2| over the box.
+double CiceseCoriolisFactor() {
+  auto F = [](double x) { return 1.5 - 0.5 * std::cos(x) * std::cos(x) + std::sin(x) - std::sin(x) * std::cos(x); };
+  double sigma = 1.95;
+  for (int newton = 0; newton < 20; ++newton) {
+    const double d1 = std::sin(sigma) * std::cos(sigma) + std::cos(sigma) - std::cos(2 * sigma);
+    const double d2 = std::cos(2 * sigma) - std::sin(sigma) + 2 * std::sin(2 * sigma);
+    sigma -= d1 / d2;
+  }
+  for (double x = 0.0; x < 2 * M_PI; x += 1e-4) EXPECT_LE(F(x), F(sigma) * (1 + 1e-15));
+  return std::sqrt(F(sigma));
+}
+
+/// The closed forms are evaluated in double, so `truth` carries round-off (a few ulp) that a
+/// tight enclosure of the exact value can exceed: 1e-13 relative slack, far below every gap.
 void ExpectEncloses(const Enclosure& e, double truth, double max_gap, const std::string& what) {
   SCOPED_TRACE(what);
-  EXPECT_LE(e.lower, truth);
-  EXPECT_GE(e.upper, truth);
+  const double roundoff = 1e-13 * std::abs(truth);
+  EXPECT_LE(e.lower, truth + roundoff);
+  EXPECT_GE(e.upper, truth - roundoff);
   EXPECT_LE(e.gap, max_gap) << "[" << e.lower << ", " << e.upper << "]";
 }
 
@@ -120,19 +147,9 @@ TEST(JointSpaceBounds, CiceseEnclosesTheClosedFormsWithinGap1e4) {
   // k_g = max ‖∂g/∂q‖₂: at q = 0 the matrix [[a+b, b],[b, b]] has the largest norm.
   const Eigen::Matrix2d G0{{cf.a + cf.b, cf.b}, {cf.b, cf.b}};
   ExpectEncloses(b.gravity_lipschitz, G0.operatorNorm(), 1e-4, "k_g");
-  // k_c: Γ[1] = h [[0, 1], [1, 1]], Γ[2] = h [[−1, 0], [0, 0]] with h = −β sin q2, so
-  // k_c = β max_θ sqrt((sin 2θ + sin² θ)² + cos⁴ θ) (the symmetric bilinear map's norm is
-  // attained at x = y); the sound side bounds sqrt(Σ‖Γ[k]‖²) = β sqrt(φ² + 1), φ the golden ratio.
-  double kc = 0.0;
-  for (double t = 0.0; t < M_PI; t += 1e-5) {
-    const double s = std::sin(t), c = std::cos(t);
-    kc = std::max(kc, cf.beta * std::sqrt(std::pow(2 * s * c + s * s, 2) + std::pow(c, 4)));
-  }
-  const double relaxed = cf.beta * std::sqrt(std::pow((1 + std::sqrt(5.0)) / 2, 2) + 1);
-  EXPECT_LE(b.coriolis_constant.lower, kc * (1 + 1e-8));  // the grid's step is 1e-5
-  EXPECT_GE(b.coriolis_constant.lower, kc * (1 - 1e-6));
-  EXPECT_GE(b.coriolis_constant.upper, relaxed * (1 - 1e-12));
-  EXPECT_LE(b.coriolis_constant.upper, relaxed * (1 + 1e-4));
+  const double kc = cf.beta * CiceseCoriolisFactor();  // |h| ≤ β, attained at q2 = ±π/2
+  EXPECT_NEAR(kc, 0.137821, 5e-7);                    // printed to 6 digits
+  ExpectEncloses(b.coriolis_constant, kc, 1e-4, "k_c");
   EXPECT_EQ(b.inertia_eigen_min.extreme, Extreme::kMinimum);
   EXPECT_EQ(b.inertia_eigen_min.witness.size(), 2);
 }
@@ -161,6 +178,8 @@ TEST(JointSpaceBounds, CiceseRestrictedBoxGivesTheRestrictedClosedForm) {
   for (double q2 = 0.3; q2 <= 0.9; q2 += 1e-4) g1 = std::max(g1, cf.a * std::sin(1.0) + cf.b * std::sin(1.0 + q2));
   EXPECT_LE(b.gravity_abs_max[0].lower, g1 * (1 + 1e-9));
   EXPECT_GE(b.gravity_abs_max[0].upper, g1 * (1 - 1e-9));
+  // k_c = β κ max |sin q2| = β κ sin 0.9 on q2 ∈ [0.3, 0.9].
+  ExpectEncloses(b.coriolis_constant, cf.beta * CiceseCoriolisFactor() * std::sin(0.9), 1e-5, "k_c");
 }
 
 TEST(JointSpaceBounds, PendulumMatchesItsExactClosedForms) {
@@ -223,23 +242,24 @@ void ExpectSoundAndAttained(const RobotModel<double>& robot, const BoundsOptions
   const int n = robot.dof();
   const double tol = 1e-9;
   // The sample is evaluated in double about the base origin, so an entry that is exactly zero
-  // (e.g. g_1 and ∂g/∂q_1 of an arm whose first axis is vertical) comes out as ~1e-15 while the
-  // local-frame interval evaluation proves 0: allow that much round-off in the sample, no more.
+  // (e.g. g_1 and ∂g/∂q_1 of an arm whose first axis is vertical, M_67 of iiwa14) comes out as
+  // ~1e-15 while the local-frame interval evaluation proves 0, and a constant entry (M_22 of
+  // cicese) carries a few ulp: allow that much round-off in the sample, no more.
   const double roundoff = 1e-12;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       SCOPED_TRACE("entry " + std::to_string(i) + "," + std::to_string(j));
       EXPECT_LE(s.gravity_jacobian_abs(i, j), b.gravity_jacobian_abs_max[i][j].upper + roundoff);
       EXPECT_GE(b.gravity_jacobian_abs_max[i][j].lower, s.gravity_jacobian_abs(i, j) - tol);
-      EXPECT_LE(s.inertia_abs(i, j), b.inertia_abs_max[i][j].upper);
+      EXPECT_LE(s.inertia_abs(i, j), b.inertia_abs_max[i][j].upper + roundoff);
       EXPECT_GE(b.inertia_abs_max[i][j].lower, s.inertia_abs(i, j) - tol);
     }
     EXPECT_LE(s.gravity_abs[i], b.gravity_abs_max[i].upper + roundoff);
     EXPECT_GE(b.gravity_abs_max[i].lower, s.gravity_abs[i] - tol);
   }
-  EXPECT_GE(s.eigen_min, b.inertia_eigen_min.lower);
+  EXPECT_GE(s.eigen_min, b.inertia_eigen_min.lower - roundoff);
   EXPECT_LE(b.inertia_eigen_min.upper, s.eigen_min + tol);
-  EXPECT_LE(s.eigen_max, b.inertia_eigen_max.upper);
+  EXPECT_LE(s.eigen_max, b.inertia_eigen_max.upper + roundoff);
   EXPECT_GE(b.inertia_eigen_max.lower, s.eigen_max - tol);
   EXPECT_LE(s.lipschitz, b.gravity_lipschitz.upper);
   EXPECT_GE(b.gravity_lipschitz.lower, s.lipschitz - tol);
@@ -252,6 +272,7 @@ TEST(JointSpaceBounds, CatalogRobotsAreSoundAndAttainedOnDenseSamples) {
     SCOPED_TRACE(name);
     const RobotModel<double> robot = models::LoadRobot(name);
     BoundsOptions options;
+    options.polish = true;  // attainment to 1e-9 needs the attained side at a local maximum
     // Seven-joint arms get a short budget: the bounds stay sound, only looser.
     if (robot.dof() > 2) {
       options.time_limit = 2.0;
@@ -260,6 +281,77 @@ TEST(JointSpaceBounds, CatalogRobotsAreSoundAndAttainedOnDenseSamples) {
     }
     ExpectSoundAndAttained(robot, options, robot.dof() > 2 ? 300 : 20000);
   }
+}
+
+// The Coriolis search covers the sphere: every unit v (up to sign) has angles inside
+// CoriolisDomain, and x(θ) gives v back (to round-off, 1e-12).
+TEST(CoriolisDomain, AnglesOfEveryUnitVectorLieInsideAndMapBack) {
+  std::mt19937 rng(42);
+  for (int n = 1; n <= 7; ++n) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    std::vector<bool> periodic(n, false);
+    const Box q{Eigen::VectorXd::Constant(n, -1.0), Eigen::VectorXd::Constant(n, 1.0)};
+    const Box domain = CoriolisDomain(q, &periodic);
+    ASSERT_EQ(domain.lower.size(), 2 * n - 1);
+    ASSERT_EQ(periodic.size(), static_cast<size_t>(2 * n - 1));
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd v(n);
+      for (int j = 0; j < n; ++j) v[j] = std::normal_distribution<double>()(rng);
+      v.normalize();
+      const Eigen::VectorXd theta = AnglesFromUnitVector(v);
+      for (int l = 0; l < n - 1; ++l) {
+        EXPECT_GE(theta[l], domain.lower[n + l]);
+        EXPECT_LE(theta[l], domain.upper[n + l]);
+      }
+      const Eigen::VectorXd x = UnitVectorFromAngles(theta);
+      EXPECT_NEAR(std::abs(x.dot(v)), 1.0, 1e-12);
+    }
+  }
+}
+
+// The eigenvalue bounds of interval_matrix.h hold for every symmetric member (sampled, with
+// the corners of each entry), and the factorisation step beats Weyl's radius on a heavy joint
+// widely coupled to a light one: A = [[10 ± 1, 2 ± 1], [2 ± 1, 1]] has min λ_min = 0 (the
+// Schur complement 1 − 3²/9 at the worst corner), while Weyl gives λ_min(A_c) − ‖A_r‖∞ =
+// 0.576 − 2 = −1.42.
+TEST(IntervalMatrix, EigenvalueBoundsHoldForEveryMemberAndFactorisationIsTighter) {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 5;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n), R = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        C(i, j) = C(j, i) = std::normal_distribution<double>()(rng) + (i == j ? 3.0 : 0.0);
+        R(i, j) = R(j, i) = 0.3 * std::uniform_real_distribution<double>()(rng);
+      }
+    }
+    double lmin = 0.0, lmax = 0.0;
+    {
+      UpwardRounding rounding;
+      MatrixX<Interval> A(n, n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) A(i, j) = Interval(-(R(i, j) - C(i, j)), C(i, j) + R(i, j));
+      lmin = LambdaMinLowerBound(A);
+      lmax = LambdaMaxUpperBound(A);
+    }
+    for (int s = 0; s < 100; ++s) {
+      Eigen::MatrixXd B = C;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j <= i; ++j) {
+          const double u = s < 50 ? (std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0)
+                                  : std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+          B(i, j) = B(j, i) = C(i, j) + u * R(i, j);
+        }
+      }
+      const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(B).eigenvalues();
+      EXPECT_GE(eig[0], lmin - 1e-12) << trial;
+      EXPECT_LE(eig[n - 1], lmax + 1e-12) << trial;
+    }
+  }
+  UpwardRounding rounding;
+  MatrixX<Interval> A(2, 2);
+  A << Interval(9.0, 11.0), Interval(1.0, 3.0), Interval(1.0, 3.0), Interval(1.0);
+  EXPECT_GE(LambdaMinLowerBound(A), -1e-3);  // 12 bisection steps from Weyl's −1.4 towards 0.58
 }
 
 TEST(JointSpaceBounds, RejectsBadBoxesNamingTheField) {
