@@ -26,7 +26,10 @@ using namespace robocert;
 
 // range(1) = 1 reuses one trace across runs (SimulateInto); 0 allocates a fresh one per run as
 // a single `robocert simulate` does, paying for first-touch page faults of the ~0.5 MB trace
-// and for the heap trim when it is freed.
+// and for the heap trim when it is freed. The difference is the allocator's alone: with
+// GLIBC_TUNABLES=glibc.malloc.trim_threshold=1000000000:glibc.malloc.mmap_threshold=1000000000
+// both variants ran at 1740x real time (3.5 ms per 6 s task, 2026-12-14), against 820x and 1570x
+// with glibc's defaults, which hand the freed trace back to the kernel after every run.
 void Run(benchmark::State& state, const models::RobotModel<double>& robot,
          const controllers::Controller& controller, const analysis::Task& task,
          const analysis::SimulatorOptions& options) {
