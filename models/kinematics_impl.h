@@ -8,10 +8,8 @@ namespace robocert::models {
 
 template <typename T>
 Matrix3<T> AxisRotation(const Vector3<T>& axis, const T& q) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(q);
-  const T s = sin(q);
+  T s, c;
+  SinCos(q, &s, &c);
   const T zero(0.0);
   const T one(1.0);
   for (int k = 0; k < 3; ++k) {

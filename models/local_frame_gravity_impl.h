@@ -7,6 +7,7 @@
 
 #include "models/kinematics_impl.h"
 #include "models/local_frame_gravity.h"
+#include "models/structured_products.h"
 
 namespace robocert::models {
 
@@ -32,20 +33,20 @@ GravityTerms<T> Terms(const RobotModel<T>& robot, const VectorX<T>& q) {
   for (int j = 0; j < n; ++j) {
     const Joint<T>& joint = robot.joints[j];
     if (joint.type == JointType::kRevolute) {
-      t.R[j] = joint.R_PJ * AxisRotation(joint.axis, q[j]);
+      t.R[j] = StructuredProduct(joint.R_PJ, AxisRotation(joint.axis, q[j]));
       p[j] = joint.p_PJ;
     } else {
       t.R[j] = joint.R_PJ;
       p[j] = joint.p_PJ + joint.R_PJ * (joint.axis * q[j]);
     }
-    t.gamma[j] = t.R[j].transpose() * (j == 0 ? robot.gravity : t.gamma[j - 1]);
+    t.gamma[j] = StructuredTransposeProduct(t.R[j], j == 0 ? robot.gravity : t.gamma[j - 1]);
   }
   T mass(0.0);
   Vector3<T> h = Vector3<T>::Zero();  // ĥ_{j+1} in L_{j+1}
   for (int j = n - 1; j >= 0; --j) {
     const LinkInertial<T>& link = robot.links[j];
     Vector3<T> hj = link.com * link.mass;
-    if (j + 1 < n) hj += p[j + 1] * mass + t.R[j + 1] * h;
+    if (j + 1 < n) hj += p[j + 1] * mass + StructuredProduct(t.R[j + 1], h);
     mass += link.mass;
     h = hj;
     const Joint<T>& joint = robot.joints[j];
@@ -71,7 +72,7 @@ MatrixX<T> GravityJacobianFromTerms(const RobotModel<T>& robot, const GravityTer
   for (int b = n - 1; b >= 0; --b) {
     Vector3<T> v = t.w[b];  // R_{a,b} w_b, for a = b, b − 1, …, 0
     for (int a = b; a >= 0; --a) {
-      if (a < b) v = t.R[a + 1] * v;
+      if (a < b) v = StructuredProduct(t.R[a + 1], v);
       const Joint<T>& joint = robot.joints[a];
       G(a, b) = joint.type == JointType::kRevolute ? T(-joint.axis.cross(v).dot(t.gamma[a])) : T(0.0);
       G(b, a) = G(a, b);

@@ -5,6 +5,7 @@
 
 #include "models/kinematics_impl.h"
 #include "models/local_frame_inertia.h"
+#include "models/structured_products.h"
 
 namespace robocert::models {
 
@@ -22,9 +23,9 @@ struct BodyInertia {
 /// Ī_A = R Ī_B Rᵀ + m (|p|² 1 − p pᵀ) + 2 (p · u) 1 − p uᵀ − u pᵀ, u = R h_B.
 template <typename T>
 BodyInertia<T> ToParent(const BodyInertia<T>& b, const Matrix3<T>& R, const Vector3<T>& p) {
-  const Vector3<T> u = R * b.h;
+  const Vector3<T> u = StructuredProduct(R, b.h);
   const Matrix3<T> Rt = R.transpose();
-  Matrix3<T> I = R * b.Ibar * Rt;
+  Matrix3<T> I = StructuredProduct(StructuredProduct(R, b.Ibar), Rt);
   const T pu = p.dot(u), pp = p.dot(p);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
@@ -46,7 +47,7 @@ MatrixX<T> LocalFrameInertia(const RobotModel<T>& robot, const VectorX<T>& q) {
   for (int j = 1; j < n; ++j) {  // j = 0 (the base's placement of link 0) never matters
     const Joint<T>& joint = robot.joints[j];
     if (joint.type == JointType::kRevolute) {
-      R[j] = joint.R_PJ * AxisRotation(joint.axis, q[j]);
+      R[j] = StructuredProduct(joint.R_PJ, AxisRotation(joint.axis, q[j]));
       p[j] = joint.p_PJ;
     } else {
       R[j] = joint.R_PJ;
@@ -82,8 +83,8 @@ MatrixX<T> LocalFrameInertia(const RobotModel<T>& robot, const VectorX<T>& q) {
     }
     for (int i = j; i >= 0; --i) {
       if (i < j) {  // carry the force from L_{i+1} to L_i
-        P = R[i + 1] * P;
-        L = R[i + 1] * L + p[i + 1].cross(P);
+        P = StructuredProduct(R[i + 1], P);
+        L = StructuredProduct(R[i + 1], L) + p[i + 1].cross(P);
       }
       const Vector3<T>& ai = robot.joints[i].axis;
       M(i, j) = robot.joints[i].type == JointType::kRevolute ? T(ai.dot(L)) : T(ai.dot(P));

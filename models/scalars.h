@@ -127,6 +127,26 @@ Interval sin(const Interval& x);
 /// Sound interval cosine, as `sin`; cos([0, 0]) is exactly 1.
 Interval cos(const Interval& x);
 
+/// sin x and cos x together. For a Jet the pair shares one sin and one cos of the real part
+/// (ceres' sin and cos each compute both), which halves the interval trigonometry of a Jet
+/// over intervals; the results equal ceres' sin(x) and cos(x).
+inline void SinCos(double x, double* s, double* c) {
+  *s = std::sin(x);
+  *c = std::cos(x);
+}
+inline void SinCos(const Interval& x, Interval* s, Interval* c) {
+  *s = sin(x);
+  *c = cos(x);
+}
+template <typename S, int N>
+void SinCos(const ceres::Jet<S, N>& x, ceres::Jet<S, N>* s, ceres::Jet<S, N>* c) {
+  S sa, ca;
+  SinCos(x.a, &sa, &ca);
+  const S minus_sa = -sa;
+  *s = ceres::Jet<S, N>(sa, ca * x.v);
+  *c = ceres::Jet<S, N>(ca, minus_sa * x.v);
+}
+
 }  // namespace robocert
 
 namespace Eigen {
