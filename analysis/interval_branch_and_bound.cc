@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -20,6 +21,17 @@ struct Node {
   std::vector<Eigen::VectorXd> sensitivity;  ///< per objective: ≥ sup |∂f_k/∂q_j| over the box
   int alive_objectives{0};
   unsigned generation{0};  ///< incremented when the slot is reused: stale heap entries differ
+};
+
+/// Scratch space of one level of Consider (faces recurse one level per fixed joint), reused
+/// from box to box so that the per-box path does not allocate once the buffers have grown.
+struct Frame {
+  std::vector<ObjectiveBound> bounds;   ///< the evaluation of this level's box
+  std::vector<char> active;
+  std::vector<double> upper;
+  std::vector<std::vector<int>> faces;  ///< face (joint, side) → objectives monotone towards it
+  std::vector<char> face_active;
+  Box face;
 };
 
 /// A heap entry: objective k's bound on a box, the box's slot and the slot's generation.
@@ -64,7 +76,7 @@ class Search {
     for (int j = 0; j < n_; ++j)
       if (j < static_cast<int>(irrelevant.size()) && irrelevant[j]) Collapse(&root, j);
     std::vector<char> all(K_, 1);
-    std::vector<ObjectiveBound> bounds;
+    std::vector<ObjectiveBound>& bounds = FrameAt(0).bounds;
     Evaluate(root, all, &bounds);
     // A joint whose derivative enclosure over the whole domain is exactly 0 for every objective
     // does not matter (mean-value theorem): fix it, which also removes its dependency effects.
@@ -79,8 +91,8 @@ class Search {
       }
     }
     if (changed) Evaluate(root, all, &bounds);
-    std::vector<double> no_parent(K_, kInf);
-    Consider(root, all, bounds, no_parent);
+    const std::vector<double> no_parent(K_, kInf);
+    Consider(root, all, no_parent, 0);
 
     auto last_report = start;
     int turn = 0;
@@ -139,9 +151,21 @@ class Search {
     result_.collapsed[j] = true;
   }
 
+  /// The scratch frame of recursion level `depth` (a deque: references stay valid as it grows).
+  Frame& FrameAt(int depth) {
+    while (static_cast<int>(frames_.size()) <= depth) frames_.emplace_back();
+    return frames_[depth];
+  }
+
+  /// Evaluates `box` into `bounds`, whose storage is reused: every field an objective may leave
+  /// unset is reset first (the vectors keep their size and are overwritten by active objectives).
   void Evaluate(const Box& box, const std::vector<char>& active,
                 std::vector<ObjectiveBound>* bounds) {
-    bounds->assign(K_, ObjectiveBound{});
+    bounds->resize(K_);
+    for (ObjectiveBound& b : *bounds) {
+      b.upper = 0.0;
+      b.centre_lower = -kInf;
+    }
     objectives_.Bound(box, active, bounds);
     ++result_.boxes;
     for (int k = 0; k < K_; ++k) {
@@ -223,12 +247,20 @@ class Search {
     free_.push_back(id);
   }
 
-  /// Applies the settle and monotonicity rules to a freshly evaluated box and queues what is left.
-  void Consider(const Box& box, std::vector<char> active, const std::vector<ObjectiveBound>& bounds,
-                const std::vector<double>& parent_upper) {
-    std::vector<double> upper(K_, -kInf);
+  /// Applies the settle and monotonicity rules to the box just evaluated into
+  /// FrameAt(depth).bounds for the objectives `active_in`, and queues what is left.
+  void Consider(const Box& box, const std::vector<char>& active_in, const std::vector<double>& parent_upper,
+                int depth) {
+    Frame& frame = FrameAt(depth);
+    const std::vector<ObjectiveBound>& bounds = frame.bounds;
+    std::vector<char>& active = frame.active;
+    active = active_in;
+    std::vector<double>& upper = frame.upper;
+    upper.assign(K_, -kInf);
     // Objectives monotone towards a face on the domain's boundary: face (joint, side) → objectives.
-    std::vector<std::vector<int>> faces(2 * n_);
+    std::vector<std::vector<int>>& faces = frame.faces;
+    faces.resize(2 * n_);
+    for (std::vector<int>& f : faces) f.clear();
     for (int k = 0; k < K_; ++k) {
       if (!active[k]) continue;
       const double ub = std::min(bounds[k].upper, parent_upper[k]);
@@ -252,17 +284,18 @@ class Search {
     for (int f = 0; f < 2 * n_; ++f) {
       if (faces[f].empty()) continue;
       const int j = f / 2;
-      Box face = box;
+      Box& face = frame.face;
+      face = box;
       if (f % 2 == 1) {
         face.lower[j] = box.upper[j];
       } else {
         face.upper[j] = box.lower[j];
       }
-      std::vector<char> face_active(K_, 0);
+      std::vector<char>& face_active = frame.face_active;
+      face_active.assign(K_, 0);
       for (int k : faces[f]) face_active[k] = 1;
-      std::vector<ObjectiveBound> face_bounds;
-      Evaluate(face, face_active, &face_bounds);
-      Consider(face, face_active, face_bounds, upper);
+      Evaluate(face, face_active, &FrameAt(depth + 1).bounds);
+      Consider(face, face_active, upper, depth + 1);
     }
     int count = 0;
     for (int k = 0; k < K_; ++k) count += active[k] ? 1 : 0;
@@ -278,8 +311,8 @@ class Search {
     Node& node = nodes_[id];
     ++node.generation;
     node.box = box;
-    node.active = std::move(active);
-    node.upper = std::move(upper);
+    node.active = active;  // copies into the slot's storage: the frame keeps its own
+    node.upper = upper;
     node.sensitivity.resize(K_);
     for (int k = 0; k < K_; ++k)
       if (node.active[k]) node.sensitivity[k] = bounds[k].sensitivity;
@@ -327,7 +360,8 @@ class Search {
 
   /// Bisects box `id` for objective k (or closes it when it cannot be refined).
   void Process(int id, int k) {
-    Node node = nodes_[id];  // a copy: Consider below may grow nodes_
+    current_ = nodes_[id];  // a copy (into reused storage): Consider below may grow nodes_
+    Node& node = current_;
     Free(id);
     for (int kk = 0; kk < K_; ++kk) {
       if (node.active[kk] && Settled(kk, node.upper[kk])) {
@@ -351,15 +385,15 @@ class Search {
       return;
     }
     for (int side = 0; side < 2; ++side) {
-      Box child = node.box;
+      Box& child = child_;
+      child = node.box;
       if (side == 0) {
         child.upper[j] = mid;
       } else {
         child.lower[j] = mid;
       }
-      std::vector<ObjectiveBound> bounds;
-      Evaluate(child, node.active, &bounds);
-      Consider(child, node.active, bounds, node.upper);
+      Evaluate(child, node.active, &FrameAt(0).bounds);
+      Consider(child, node.active, node.upper, 0);
     }
   }
 
@@ -375,6 +409,9 @@ class Search {
   std::vector<int> free_;
   long live_{0};
   std::vector<std::priority_queue<Entry>> heaps_;  ///< per objective: its open boxes, best first
+  std::deque<Frame> frames_;  ///< Consider's scratch, one per recursion level
+  Node current_;              ///< the box Process is splitting
+  Box child_;                 ///< the child Process is evaluating
 };
 
 }  // namespace
