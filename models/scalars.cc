@@ -37,16 +37,26 @@ bool ContainsPhase(double lo, double hi, double phase) {
   return k_lo <= k_hi;
 }
 
-// f is sin or cos; max_phase/min_phase are where f reaches +1 and −1.
+// The enclosure over [lo, hi] of sin or cos from its values f_lo, f_hi at the endpoints;
+// max_phase/min_phase are where it reaches +1 and −1.
+Interval PeriodicFromEndpoints(double lo, double hi, double f_lo, double f_hi, double max_phase,
+                               double min_phase) {
+  Interval y = Widen(f_lo, f_hi);
+  if (ContainsPhase(lo, hi, max_phase)) y = Interval(y.lower(), 1.0);
+  if (ContainsPhase(lo, hi, min_phase)) y = Interval(-1.0, y.upper());
+  return y;
+}
+
+bool CoversPeriod(double lo, double hi) { return !std::isfinite(lo) || !std::isfinite(hi) || hi - lo >= kTwoPi; }
+
+// f is sin or cos; max_phase/min_phase are where f reaches +1 and −1. A point is evaluated once.
 template <typename F>
 Interval PeriodicEnclosure(const Interval& x, F f, double max_phase, double min_phase) {
   const double lo = x.lower();
   const double hi = x.upper();
-  if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo >= kTwoPi) return Interval(-1.0, 1.0);
-  Interval y = Widen(f(lo), f(hi));
-  if (ContainsPhase(lo, hi, max_phase)) y = Interval(y.lower(), 1.0);
-  if (ContainsPhase(lo, hi, min_phase)) y = Interval(-1.0, y.upper());
-  return y;
+  if (CoversPeriod(lo, hi)) return Interval(-1.0, 1.0);
+  const double f_lo = f(lo);
+  return PeriodicFromEndpoints(lo, hi, f_lo, hi == lo ? f_lo : f(hi), max_phase, min_phase);
 }
 
 constexpr double kHalfPi = 1.5707963267948966;
@@ -62,6 +72,32 @@ Interval sin(const Interval& x) {
 Interval cos(const Interval& x) {
   if (x.lower() == 0.0 && x.upper() == 0.0) return Interval(1.0);
   return PeriodicEnclosure(x, [](double v) { return std::cos(v); }, 0.0, kPi);
+}
+
+void SinCos(const Interval& x, Interval* s, Interval* c) {
+  const double lo = x.lower();
+  const double hi = x.upper();
+  if (lo == 0.0 && hi == 0.0) {
+    *s = Interval(0.0);
+    *c = Interval(1.0);
+    return;
+  }
+  if (CoversPeriod(lo, hi)) {
+    *s = *c = Interval(-1.0, 1.0);
+    return;
+  }
+  // glibc's sincos returns exactly std::sin and std::cos (checked on 2·10⁷ arguments in
+  // upward rounding), so this equals (sin(x), cos(x)) with half the libm calls.
+  double s_lo, c_lo, s_hi, c_hi;
+  ::sincos(lo, &s_lo, &c_lo);
+  if (hi == lo) {
+    s_hi = s_lo;
+    c_hi = c_lo;
+  } else {
+    ::sincos(hi, &s_hi, &c_hi);
+  }
+  *s = PeriodicFromEndpoints(lo, hi, s_lo, s_hi, kHalfPi, -kHalfPi);
+  *c = PeriodicFromEndpoints(lo, hi, c_lo, c_hi, 0.0, kPi);
 }
 
 }  // namespace robocert

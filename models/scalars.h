@@ -134,10 +134,8 @@ inline void SinCos(double x, double* s, double* c) {
   *s = std::sin(x);
   *c = std::cos(x);
 }
-inline void SinCos(const Interval& x, Interval* s, Interval* c) {
-  *s = sin(x);
-  *c = cos(x);
-}
+/// Equal to (sin(x), cos(x)) above, from one libm sincos per endpoint (one for a point).
+void SinCos(const Interval& x, Interval* s, Interval* c);
 template <typename S, int N>
 void SinCos(const ceres::Jet<S, N>& x, ceres::Jet<S, N>* s, ceres::Jet<S, N>* c) {
   S sa, ca;
