@@ -50,7 +50,7 @@ GravityTerms<T> Terms(const RobotModel<T>& robot, const VectorX<T>& q) {
     mass += link.mass;
     h = hj;
     const Joint<T>& joint = robot.joints[j];
-    t.w[j] = joint.type == JointType::kRevolute ? Vector3<T>(joint.axis.cross(hj)) : Vector3<T>(joint.axis * mass);
+    t.w[j] = joint.type == JointType::kRevolute ? StructuredCross(joint.axis, hj) : Vector3<T>(joint.axis * mass);
   }
   return t;
 }
@@ -60,7 +60,7 @@ template <typename T>
 VectorX<T> GravityFromTerms(const RobotModel<T>& robot, const GravityTerms<T>& t) {
   const int n = robot.dof();
   VectorX<T> g(n);
-  for (int j = 0; j < n; ++j) g[j] = -t.w[j].dot(t.gamma[j]);
+  for (int j = 0; j < n; ++j) g[j] = -StructuredDot(t.w[j], t.gamma[j]);
   return g;
 }
 
@@ -74,7 +74,7 @@ MatrixX<T> GravityJacobianFromTerms(const RobotModel<T>& robot, const GravityTer
     for (int a = b; a >= 0; --a) {
       if (a < b) v = StructuredProduct(t.R[a + 1], v);
       const Joint<T>& joint = robot.joints[a];
-      G(a, b) = joint.type == JointType::kRevolute ? T(-joint.axis.cross(v).dot(t.gamma[a])) : T(0.0);
+      G(a, b) = joint.type == JointType::kRevolute ? T(-StructuredDot(StructuredCross(joint.axis, v), t.gamma[a])) : T(0.0);
       G(b, a) = G(a, b);
     }
   }

@@ -27,6 +27,17 @@ void AddProduct(const T& a, const T& b, bool* started, T* sum) {
   }
 }
 
+/// a · b − c · d, skipping exact zeros and ones; [0, 0] − y is −y exactly.
+template <typename T>
+T DifferenceOfProducts(const T& a, const T& b, const T& c, const T& d) {
+  bool started = false;
+  T sum(0.0);
+  AddProduct(a, b, &started, &sum);
+  if (IsExactly(c, 0.0) || IsExactly(d, 0.0)) return sum;
+  const T term = IsExactly(c, 1.0) ? d : (IsExactly(d, 1.0) ? c : T(c * d));
+  return started ? T(sum - term) : T(-term);
+}
+
 }  // namespace structured
 
 /// A · B.
@@ -68,6 +79,23 @@ Vector3<T> StructuredTransposeProduct(const Matrix3<T>& A, const Vector3<T>& x) 
     y[i] = sum;
   }
   return y;
+}
+
+/// a × b, in Eigen's order of operations.
+template <typename T>
+Vector3<T> StructuredCross(const Vector3<T>& a, const Vector3<T>& b) {
+  return Vector3<T>(structured::DifferenceOfProducts(a[1], b[2], a[2], b[1]),
+                    structured::DifferenceOfProducts(a[2], b[0], a[0], b[2]),
+                    structured::DifferenceOfProducts(a[0], b[1], a[1], b[0]));
+}
+
+/// a · b.
+template <typename T>
+T StructuredDot(const Vector3<T>& a, const Vector3<T>& b) {
+  bool started = false;
+  T sum(0.0);
+  for (int k = 0; k < 3; ++k) structured::AddProduct(a[k], b[k], &started, &sum);
+  return sum;
 }
 
 }  // namespace robocert::models

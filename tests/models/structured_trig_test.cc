@@ -77,6 +77,21 @@ TEST(StructuredProduct, EqualsEigenProductOnJointRotations) {
   }
 }
 
+/// A joint axis (exact zeros and a one) crossed with and dotted into interval vectors.
+TEST(StructuredProduct, CrossAndDotEqualEigenOnAnAxis) {
+  const UpwardRounding rounding;
+  const Vector3<Interval> axis(Interval(0.0), Interval(0.0), Interval(1.0));
+  const Vector3<Interval> h(Interval(0.1, 0.2), Interval(-3.0, -2.0), Interval(0.5, 0.7));
+  const Vector3<Interval> g(Interval(-9.81), Interval(0.25, 0.5), Interval(0.0));
+  const Vector3<Interval> w = models::StructuredCross(axis, h), w_ref = axis.cross(h);
+  const Vector3<Interval> dense = models::StructuredCross(h, g), dense_ref = h.cross(g);
+  for (int i = 0; i < 3; ++i) {
+    ExpectSame(w[i], w_ref[i]);
+    ExpectSame(dense[i], dense_ref[i]);
+  }
+  ExpectSame(models::StructuredDot(w, g), w_ref.dot(g));
+}
+
 /// With no structure (all entries inexact) the product is Eigen's up to the order of additions:
 /// each entry must contain the exact product of the midpoints and agree to rounding.
 TEST(StructuredProduct, DenseIntervalsEncloseTheProduct) {
