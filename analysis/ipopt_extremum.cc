@@ -166,7 +166,8 @@ ExtremumSolver::ExtremumSolver(const IpoptSettings& settings) : impl_(std::make_
 ExtremumSolver::~ExtremumSolver() = default;
 
 ExtremumResult ExtremumSolver::Maximize(const SmoothProgram& program,
-                                        const std::vector<Eigen::VectorXd>& starts) {
+                                        const std::vector<Eigen::VectorXd>& starts,
+                                        std::chrono::steady_clock::time_point deadline) {
   ExtremumResult result;
   std::map<std::string, int> failures;
   auto consider = [&](const Eigen::VectorXd& x) {
@@ -179,6 +180,10 @@ ExtremumResult ExtremumSolver::Maximize(const SmoothProgram& program,
   };
   for (const Eigen::VectorXd& start : starts) {
     consider(start);
+    if (result.runs > 0 && std::chrono::steady_clock::now() >= deadline) {
+      ++result.skipped;
+      continue;
+    }
     Ipopt::SmartPtr<ProgramTnlp> tnlp = new ProgramTnlp(program, Feasible(program, start));
     const Ipopt::ApplicationReturnStatus status =
         impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
@@ -192,6 +197,8 @@ ExtremumResult ExtremumSolver::Maximize(const SmoothProgram& program,
   }
   result.status = "Ipopt: " + std::to_string(result.succeeded) + "/" + std::to_string(result.runs) +
                   " succeeded";
+  if (result.skipped > 0)
+    result.status += ", " + std::to_string(result.skipped) + " not run (time limit)";
   for (const auto& [name, count] : failures) result.status += ", " + std::to_string(count) + " " + name;
   return result;
 }

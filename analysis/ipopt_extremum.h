@@ -3,6 +3,7 @@
 /// The attained side of a bound: local maximisation with Ipopt (interior point, L-BFGS Hessian
 /// approximation, exact gradients from the caller) from several starting points.
 
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -35,6 +36,7 @@ struct ExtremumResult {
   Eigen::VectorXd x;     ///< best point, inside the bounds (empty when every run failed)
   int runs{0};           ///< starts tried
   int succeeded{0};      ///< runs ending in Solve_Succeeded or Solved_To_Acceptable_Level
+  int skipped{0};        ///< starts not run because the deadline had passed
   std::string status;    ///< e.g. "Ipopt: 8/8 succeeded" or the first failure's status name
 };
 
@@ -48,8 +50,13 @@ class ExtremumSolver {
 
   /// Runs Ipopt from every start and returns the best point. A failed run is counted, not
   /// thrown; the starts themselves are candidates too (a run never makes the result worse).
+  /// After `deadline` (a caller's time limit) only the first start is run, so the result is
+  /// always a local maximum from the best start; the starts left are still considered as
+  /// points, and counted in `skipped`.
   /// @pre called with the FPU in round-to-nearest (outside UpwardRounding).
-  ExtremumResult Maximize(const SmoothProgram& program, const std::vector<Eigen::VectorXd>& starts);
+  ExtremumResult Maximize(const SmoothProgram& program, const std::vector<Eigen::VectorXd>& starts,
+                          std::chrono::steady_clock::time_point deadline =
+                              std::chrono::steady_clock::time_point::max());
 
  private:
   struct Impl;

@@ -89,12 +89,12 @@ std::vector<Eigen::VectorXd> Candidates(const Box& box, int count) {
 /// With solve false, only the best screened candidate of each program is kept (no local solve).
 void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptions& options,
               const std::vector<Eigen::VectorXd>& candidates, ExtremumSolver& solver,
-              bool solve, Family* family) {
+              bool solve, std::chrono::steady_clock::time_point deadline, Family* family) {
   const auto start = std::chrono::steady_clock::now();
   const int n = robot.dof();
   family->status.assign(family->programs.size(), "");
   for (size_t k = 0; k < family->programs.size(); ++k) {
-    int runs = 0, succeeded = 0;
+    int runs = 0, succeeded = 0, skipped = 0;
     std::string failures;
     // Rank the candidates for every program (both signs of |f|) first.
     std::vector<SmoothProgram> programs;
@@ -129,9 +129,10 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
       std::vector<Eigen::VectorXd> starts;
       for (int s = 0; s < options.starts && s < static_cast<int>(ranked.size()); ++s)
         starts.push_back(candidates[ranked[s].second].head(m));
-      const ExtremumResult result = solver.Maximize(program, starts);
+      const ExtremumResult result = solver.Maximize(program, starts, deadline);
       runs += result.runs;
       succeeded += result.succeeded;
+      skipped += result.skipped;
       if (result.succeeded < result.runs) failures += " [" + result.status + "]";
       if (result.x.size() == m) {
         Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
@@ -140,11 +141,24 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
       }
     }
     family->status[k] = solve ? "Ipopt: " + std::to_string(succeeded) + "/" + std::to_string(runs) +
-                                    " runs succeeded" + failures
+                                    " runs succeeded" +
+                                    (skipped > 0 ? ", " + std::to_string(skipped) +
+                                                       " starts not run (time limit)"
+                                                 : "") +
+                                    failures
                               : "settled from screened points and box centres; Ipopt not needed";
   }
   family->ipopt_seconds += Seconds(start);
 
+}
+
+/// `start` + `seconds`; never, for a budget beyond any run (a week or more, or not finite),
+/// where the sum would overflow the clock's integer count.
+std::chrono::steady_clock::time_point Deadline(std::chrono::steady_clock::time_point start,
+                                               double seconds) {
+  if (!(seconds < 7 * 86400.0)) return std::chrono::steady_clock::time_point::max();
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(seconds));
 }
 
 /// A program's point (q, v) as a point of the family's search domain.
@@ -425,7 +439,9 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   // settle: Ipopt from the screened starts and phase 1's witnesses, then the search again.
   auto run = [&](Family& family, double budget) {
     const auto begin = std::chrono::steady_clock::now();
-    RunIpopt(robot, user_box, options, candidates, solver, false, &family);
+    // The time limit is the caller's: Ipopt's local solves stop starting when it has passed.
+    const auto deadline = Deadline(begin, budget);
+    RunIpopt(robot, user_box, options, candidates, solver, false, deadline, &family);
     search(family, kScreenedShare * budget);
     if (!family.result.time_limit_hit) {
       if (options.polish) {
@@ -442,7 +458,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     family.ipopt_points.clear();
     {
       std::lock_guard<std::mutex> lock(ipopt_mutex);
-      RunIpopt(robot, user_box, options, candidates, solver, true, &family);
+      RunIpopt(robot, user_box, options, candidates, solver, true, deadline, &family);
     }
     family.ipopt_points.insert(family.ipopt_points.end(), witnesses.begin(), witnesses.end());
     search(family, std::max(budget - Seconds(begin), 0.0));
