@@ -16,14 +16,9 @@ namespace robocert::models {
 namespace {
 
 using testing::CiceseArm;
+using testing::Intervals;
 using testing::RandomChain;
 using testing::RandomState;
-
-VectorX<Interval> Intervals(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
-  VectorX<Interval> x(lo.size());
-  for (int i = 0; i < lo.size(); ++i) x[i] = Interval(lo[i], hi[i]);
-  return x;
-}
 
 TEST(LocalFrameGravity, EqualsBaseFrameGravityAndJacobianInDouble) {
   std::mt19937 rng(42);

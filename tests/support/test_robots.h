@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "models/robot_model.h"
+#include "models/scalars.h"
 
 namespace robocert::testing {
 
@@ -94,6 +95,14 @@ inline Eigen::VectorXd RandomState(int n, std::mt19937& rng, double scale = 3.0)
   std::uniform_real_distribution<double> u(-scale, scale);
   Eigen::VectorXd x(n);
   for (int i = 0; i < n; ++i) x[i] = u(rng);
+  return x;
+}
+
+/// The box [lo, hi] as a vector of intervals (lo ≤ hi entrywise).
+inline VectorX<Interval> Intervals(const Eigen::VectorXd& lo,
+                                                   const Eigen::VectorXd& hi) {
+  VectorX<Interval> x(lo.size());
+  for (int i = 0; i < lo.size(); ++i) x[i] = Interval(lo[i], hi[i]);
   return x;
 }
 
