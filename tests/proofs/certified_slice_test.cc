@@ -48,6 +48,26 @@ CertifiedSlice SliceOf(const Certified& c, SliceStart start, bool saturation) {
   return MakeCertifiedSlice(c.certificate, c.config, c.bounds, 0, 1, 0, start, saturation);
 }
 
+// From each initial error q̃ (from rest), 2 s of the ideal loop (no saturation, no friction)
+// about the config's first set-point command less than every joint's limit throughout.
+void ExpectIdealLoopStaysUnderTheLimits(const Certified& c,
+                                        const std::vector<Eigen::Vector2d>& starts) {
+  const auto controller = controllers::MakeController(c.config.controller, c.config.robot);
+  analysis::SimulatorOptions ideal;
+  ideal.saturation = false;
+  ideal.viscous_friction = ideal.coulomb_friction = Eigen::VectorXd::Zero(2);
+  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  for (size_t k = 0; k < starts.size(); ++k) {
+    const Eigen::VectorXd q_tilde = starts[k];
+    const auto trace = analysis::Simulate(
+        c.config.robot, *controller, analysis::SetpointTask(q_d, 2.0, q_d - q_tilde), ideal);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LT(trace.tau_cmd.row(i).cwiseAbs().maxCoeff(), c.config.robot.joints[i].effort_limit)
+          << "start " << k << ", joint " << i + 1;
+    }
+  }
+}
+
 TEST(CertifiedSlice, PdGravityWithoutSaturationIsTheWholePlane) {
   const Certified c = CertifyExample("examples/pd-gravity.yaml");
   ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
@@ -87,23 +107,13 @@ TEST(CertifiedSlice, PdGravityWithSaturationIsTheLevelSetThatNeverSaturates) {
   EXPECT_TRUE(slice.inside(0.0, -0.999 * r2));
   EXPECT_FALSE(slice.inside(0.0, -1.001 * r2));
 
-  const auto controller = controllers::MakeController(c.config.controller, c.config.robot);
-  analysis::SimulatorOptions ideal;
-  ideal.saturation = false;
-  ideal.viscous_friction = ideal.coulomb_friction = Eigen::VectorXd::Zero(2);
-  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  std::vector<Eigen::Vector2d> starts;
   for (int k = 0; k < 8; ++k) {
     const double angle = 2 * std::numbers::pi * k / 8;
-    const Eigen::Vector2d q_tilde(0.999 * r1 * std::cos(angle), 0.999 * r2 * std::sin(angle));
-    ASSERT_TRUE(slice.inside(q_tilde[0], q_tilde[1]));
-    const auto trace =
-        analysis::Simulate(c.config.robot, *controller, analysis::SetpointTask(q_d, 2.0, q_d - q_tilde),
-                           ideal);
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_LT(trace.tau_cmd.row(i).cwiseAbs().maxCoeff(), c.config.robot.joints[i].effort_limit)
-          << "direction " << k << ", joint " << i + 1;
-    }
+    starts.emplace_back(0.999 * r1 * std::cos(angle), 0.999 * r2 * std::sin(angle));
+    ASSERT_TRUE(slice.inside(starts.back()[0], starts.back()[1]));
   }
+  ExpectIdealLoopStaysUnderTheLimits(c, starts);
 }
 
 // The tanh law above joint 1's limit (150 + 40 + max|g_1| > 200 N·m) under saturation: the
@@ -121,24 +131,16 @@ TEST(CertifiedSlice, TanhLawWithSaturationIsTheLevelSetThatNeverSaturates) {
   const double r1 = std::atanh((200 - c.bounds.gravity_abs_max[0].upper - 40) / 150) / lambda;
   EXPECT_TRUE(slice.inside(0.999 * r1, 0.0));
   EXPECT_FALSE(slice.inside(1.001 * r1, 0.0));
-  const auto controller = controllers::MakeController(c.config.controller, c.config.robot);
-  analysis::SimulatorOptions ideal;
-  ideal.saturation = false;
-  ideal.viscous_friction = ideal.coulomb_friction = Eigen::VectorXd::Zero(2);
-  const Eigen::VectorXd& q_d = c.config.task.setpoints[0];
+  std::vector<Eigen::Vector2d> starts;
   for (int k = 0; k < 8; ++k) {
     const double angle = 2 * std::numbers::pi * k / 8;
     // Walk in along the ray from the bounding radius to the first certified start.
     Eigen::Vector2d q_tilde(std::cos(angle), std::sin(angle));
     q_tilde *= slice.radius;
     while (!slice.inside(q_tilde[0], q_tilde[1])) q_tilde *= 0.99;
-    const auto trace = analysis::Simulate(
-        c.config.robot, *controller, analysis::SetpointTask(q_d, 2.0, q_d - q_tilde), ideal);
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_LT(trace.tau_cmd.row(i).cwiseAbs().maxCoeff(), c.config.robot.joints[i].effort_limit)
-          << "direction " << k << ", joint " << i + 1;
-    }
+    starts.push_back(q_tilde);
   }
+  ExpectIdealLoopStaysUnderTheLimits(c, starts);
 }
 
 // PD without g: the certified result is a unique equilibrium near q_d and a bound on its
