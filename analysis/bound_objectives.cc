@@ -121,6 +121,10 @@ class JetKernel {
   /// ∂g/∂q over the box (natural enclosure) and its derivatives d[k] = ∂(∂g/∂q)/∂q_k.
   virtual void GravityJacobian(const Box& box, MatrixX<Interval>* value,
                                std::vector<MatrixX<Interval>>* d) const = 0;
+  /// w_a (local_frame_gravity.h) for a = 1…n−1 over the box (natural enclosure) and their
+  /// derivatives d[k][a − 1] = ∂w_a/∂q_k.
+  virtual void GravityMoments(const Box& box, std::vector<Vector3<Interval>>* value,
+                              std::vector<std::vector<Vector3<Interval>>>* d) const = 0;
   /// M over the box (natural enclosure, local frames) and its derivatives d[k] = ∂M/∂q_k.
   virtual void Inertia(const Box& box, MatrixX<Interval>* value, std::vector<MatrixX<Interval>>* d) const = 0;
   /// Γ[k] over the box and derivatives d[m][k] = ∂Γ[k]/∂q_m.
@@ -143,6 +147,19 @@ class JetKernelN : public JetKernel {
       for (int j = 0; j < n_; ++j) {
         (*value)(i, j) = G(i, j).a;
         for (int k = 0; k < n_; ++k) (*d)[k](i, j) = G(i, j).v[k];
+      }
+    }
+  }
+
+  void GravityMoments(const Box& box, std::vector<Vector3<Interval>>* value,
+                      std::vector<std::vector<Vector3<Interval>>>* d) const override {
+    const models::local_frame::GravityTerms<IntervalJet<N>> t = models::local_frame::Terms(robot_, Seeds(box));
+    value->resize(n_ - 1);
+    d->assign(n_, std::vector<Vector3<Interval>>(n_ - 1));
+    for (int a = 1; a < n_; ++a) {
+      for (int i = 0; i < 3; ++i) {
+        (*value)[a - 1][i] = t.w[a][i].a;
+        for (int k = 0; k < n_; ++k) (*d)[k][a - 1][i] = t.w[a][i].v[k];
       }
     }
   }
@@ -214,8 +231,8 @@ std::vector<bool> GravityIrrelevant(const RobotModel<double>& robot) {
 }
 
 /// M(q) never depends on the first joint: it moves the whole chain rigidly (D[0] = 0).
-std::vector<bool> InertiaIrrelevant(const RobotModel<double>& robot) {
-  std::vector<bool> out(robot.dof(), false);
+std::vector<bool> InertiaIrrelevant(int dof) {
+  std::vector<bool> out(dof, false);
   out[0] = true;
   return out;
 }
@@ -331,6 +348,82 @@ class GravityJacobianObjectives : public BoxObjectives {
   std::vector<std::pair<int, int>> pairs_;
 };
 
+/// ‖g⃗‖ ‖w_a‖ for a = 1…n−1 (bound_objectives.h). ‖v‖² = Σ v_i² of v = w_a is enclosed
+/// in mean-value form with ∂‖v‖²/∂q_k = 2 v · ∂v/∂q_k, so the bound's excess is second order
+/// where ‖v‖ is stationary (the components alone would leave a first-order excess).
+class GravityRelaxationObjectives : public BoxObjectives {
+ public:
+  explicit GravityRelaxationObjectives(const RobotModel<double>& robot)
+      : robot_I_(robot.Cast<Interval>()),
+        kernel_(MakeJetKernel(robot)),
+        n_(robot.dof()),
+        count_(std::max(n_ - 1, 0)) {}
+  int count() const override { return count_; }
+  /// Every w_a with a ≥ 1 depends on q_{a+1}… only, so never on the first joint.
+  std::vector<bool> StructurallyIrrelevant() const override { return InertiaIrrelevant(robot_I_.dof()); }
+
+  void Bound(const Box& box, const std::vector<char>& active,
+             std::vector<ObjectiveBound>* out) const override {
+    const Eigen::VectorXd c = BoxCentre(box);
+    const VectorX<Interval> d = Offsets(box, c);
+    const std::vector<Vector3<Interval>> vc = Moments(c);
+    kernel_->GravityMoments(box, &natural_, &dv_);
+    const Interval g = GravityNorm();
+    for (int p = 0; p < count_; ++p) {
+      if (!active[p]) continue;
+      Vector3<Interval> v;
+      for (int i = 0; i < 3; ++i) {
+        Interval f = vc[p][i];
+        for (int k = 0; k < n_; ++k) f += dv_[k][p][i] * d[k];
+        v[i] = Intersect(f, natural_[p][i]);
+      }
+      ObjectiveBound& b = (*out)[p];
+      b.sensitivity.resize(n_);
+      b.monotone = Eigen::VectorXi::Zero(n_);
+      Interval s_mv = SquaredNorm(vc[p]);
+      for (int k = 0; k < n_; ++k) {
+        const Interval ds = 2.0 * Dot(v, dv_[k][p]);  // ∂‖v‖²/∂q_k over the box
+        s_mv += ds * d[k];
+        b.monotone[k] = SignOf(ds);
+        b.sensitivity[k] = (g * sqrt(SquaredNorm(dv_[k][p]))).upper();  // ≥ |∂(‖g⃗‖‖v‖)/∂q_k|
+      }
+      const Interval s = Intersect(Intersect(s_mv, Interval(0.0, kInf)), SquaredNorm(v));
+      b.upper = (g * sqrt(s)).upper();
+      b.centre_lower = (g * sqrt(SquaredNorm(vc[p]))).lower();
+    }
+  }
+
+  void Attained(const Eigen::VectorXd& q, std::vector<double>* out) const override {
+    const std::vector<Vector3<Interval>> v = Moments(q);
+    const Interval g = GravityNorm();
+    out->resize(count_);
+    for (int p = 0; p < count_; ++p) (*out)[p] = (g * sqrt(SquaredNorm(v[p]))).lower();
+  }
+
+ private:
+  static Interval SquaredNorm(const Vector3<Interval>& v) {
+    return square(v[0]) + square(v[1]) + square(v[2]);
+  }
+  static Interval Dot(const Vector3<Interval>& a, const Vector3<Interval>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+  Interval GravityNorm() const { return sqrt(SquaredNorm(robot_I_.gravity)); }
+
+  /// w_a for a = 1…n−1 at the point q.
+  std::vector<Vector3<Interval>> Moments(const Eigen::VectorXd& q) const {
+    const models::local_frame::GravityTerms<Interval> t = models::local_frame::Terms(robot_I_, Points(q));
+    return std::vector<Vector3<Interval>>(t.w.begin() + 1, t.w.end());
+  }
+
+  RobotModel<Interval> robot_I_;
+  std::unique_ptr<JetKernel> kernel_;
+  int n_;
+  int count_;
+  // Scratch of Bound, reused from box to box (a search evaluates one box at a time).
+  mutable std::vector<Vector3<Interval>> natural_;
+  mutable std::vector<std::vector<Vector3<Interval>>> dv_;
+};
+
 class InertiaObjectives : public BoxObjectives {
  public:
   explicit InertiaObjectives(const RobotModel<double>& robot)
@@ -340,7 +433,7 @@ class InertiaObjectives : public BoxObjectives {
         n_(robot.dof()),
         pairs_(UpperTriangle(n_)) {}
   int count() const override { return static_cast<int>(pairs_.size()) + 2; }
-  std::vector<bool> StructurallyIrrelevant() const override { return InertiaIrrelevant(robot_); }
+  std::vector<bool> StructurallyIrrelevant() const override { return InertiaIrrelevant(robot_.dof()); }
 
   void Bound(const Box& box, const std::vector<char>& active,
              std::vector<ObjectiveBound>* out) const override {
@@ -479,7 +572,7 @@ class CoriolisObjectives : public BoxObjectives {
       : robot_(robot), robot_I_(robot.Cast<Interval>()), kernel_(MakeJetKernel(robot)), n_(robot.dof()) {}
   int count() const override { return 1; }
   std::vector<bool> StructurallyIrrelevant() const override {
-    std::vector<bool> out = InertiaIrrelevant(robot_);
+    std::vector<bool> out = InertiaIrrelevant(robot_.dof());
     out.resize(2 * n_ - 1, false);  // the angles always matter
     return out;
   }
@@ -587,6 +680,9 @@ std::unique_ptr<BoxObjectives> MakeGravityObjectives(const RobotModel<double>& r
 }
 std::unique_ptr<BoxObjectives> MakeGravityJacobianObjectives(const RobotModel<double>& robot) {
   return std::make_unique<GravityJacobianObjectives>(robot);
+}
+std::unique_ptr<BoxObjectives> MakeGravityRelaxationObjectives(const RobotModel<double>& robot) {
+  return std::make_unique<GravityRelaxationObjectives>(robot);
 }
 std::unique_ptr<BoxObjectives> MakeInertiaObjectives(const RobotModel<double>& robot) {
   return std::make_unique<InertiaObjectives>(robot);

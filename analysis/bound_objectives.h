@@ -26,6 +26,19 @@ std::unique_ptr<BoxObjectives> MakeGravityObjectives(const models::RobotModel<do
 /// ‖∂g/∂q‖₂ [N·m/rad]; derivatives of ∂g/∂q from Jets over intervals.
 std::unique_ptr<BoxObjectives> MakeGravityJacobianObjectives(const models::RobotModel<double>& robot);
 
+/// The relaxation that caps the gravity families' upper sides. Gravity in link frame L_a, γ_a,
+/// has norm ‖g⃗‖ whatever q_0…q_a are, and g_a = −w_a · γ_a with w_a a function of
+/// q_{a+1}…q_{n−1} only (local_frame_gravity.h). So ‖g⃗‖ ‖w_a‖ ≥ |g_a| (Cauchy–Schwarz), and as
+/// ∂g_b/∂q_a = −(a_a × R_{a,b} w_b) · γ_a for a ≤ b and rotations keep norms, ‖a_a‖ ‖g⃗‖ ‖w_b‖ ≥
+/// |∂g_b/∂q_a|. These are maxima over fewer joints and without the redundant proximal ones,
+/// whose many equivalent configurations give the direct searches whole manifolds of maximisers
+/// to tile. A cap is tight when some configuration turns γ_a onto ±w_a (resp. the Jacobian's
+/// vector), as it can for an arm with horizontal axes and wide limits; otherwise the direct
+/// search's bound is the smaller one. Objectives: ‖g⃗‖ ‖w_a‖ for a = 1…n−1 (none when n = 1;
+/// a = 0 gains nothing, since γ_0 turns about a single axis). Their attained values are not
+/// values of g: use only the upper sides.
+std::unique_ptr<BoxObjectives> MakeGravityRelaxationObjectives(const models::RobotModel<double>& robot);
+
 /// |M_ij| for (i, j) in UpperTriangle(n), then λ_max(M), then −λ_min(M) [kg·m²];
 /// M and ∂M/∂q from interval Jets of LocalFrameInertia.
 std::unique_ptr<BoxObjectives> MakeInertiaObjectives(const models::RobotModel<double>& robot);

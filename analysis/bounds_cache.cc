@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 /// Bumped whenever the file layout or the algorithms change what a key's result would be.
-constexpr int kFormatVersion = 3;  // 3: k_c searched over (q, unit x); Ipopt polish
+constexpr int kFormatVersion = 4;  // 4: gravity relaxation caps g and ∂g/∂q; 3: k_c over (q, unit x)
 
 /// A double as an exact hexadecimal float ("0x1.8p+1", "inf", "-inf"): exact in both directions
 /// whatever the rounding mode.

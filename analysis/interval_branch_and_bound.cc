@@ -60,8 +60,11 @@ class Search {
         heaps_(K_) {}
 
   BranchAndBoundResult Run(const std::vector<double>& initial_lower,
-                           const std::vector<Eigen::VectorXd>& initial_witness) {
+                           const std::vector<Eigen::VectorXd>& initial_witness,
+                           const std::vector<double>& known_upper) {
     const auto start = std::chrono::steady_clock::now();
+    known_upper_.assign(K_, kInf);
+    for (int k = 0; k < K_ && k < static_cast<int>(known_upper.size()); ++k) known_upper_[k] = known_upper[k];
     result_.lower.assign(K_, -kInf);
     result_.witness.assign(K_, Eigen::VectorXd());
     for (int k = 0; k < K_ && k < static_cast<int>(initial_lower.size()); ++k) {
@@ -135,6 +138,11 @@ class Search {
       for (int k = 0; k < K_; ++k)
         if (node.active[k]) result_.upper[k] = std::max(result_.upper[k], node.upper[k]);
     }
+    for (int k = 0; k < K_; ++k) {
+      if (known_upper_[k] < result_.lower[k])
+        throw std::logic_error("a known upper bound lies below an attained value: a soundness bug");
+      result_.upper[k] = std::min(result_.upper[k], known_upper_[k]);
+    }
     result_.reached_gap.assign(K_, true);
     for (int k = 0; k < K_; ++k) result_.reached_gap[k] = Settled(k, result_.upper[k]);
     result_.seconds =
@@ -192,13 +200,13 @@ class Search {
   }
 
   bool Settled(int k, double upper) const {
-    return std::isfinite(result_.lower[k]) && upper <= result_.lower[k] + Tolerance(k);
+    return std::isfinite(result_.lower[k]) && std::min(upper, known_upper_[k]) <= result_.lower[k] + Tolerance(k);
   }
 
   double Excess(int k, double upper) const {
     const double scale = std::max(std::abs(result_.lower[k]), options_.abs_gap);
     if (!std::isfinite(result_.lower[k])) return kInf;
-    return (upper - result_.lower[k]) / scale;
+    return (std::min(upper, known_upper_[k]) - result_.lower[k]) / scale;
   }
 
   double WorstExcess() {
@@ -404,6 +412,7 @@ class Search {
   const int K_;
   const int n_;
   BranchAndBoundResult result_;
+  std::vector<double> known_upper_;  ///< per objective: a sound bound from elsewhere (+∞ if none)
   std::vector<double> dropped_upper_;
   std::vector<Node> nodes_;  ///< pool; alive_objectives == 0 marks a free slot
   std::vector<int> free_;
@@ -420,12 +429,13 @@ BranchAndBoundResult MaximizeOverBox(const BoxObjectives& objectives, const Box&
                                      const std::vector<bool>& periodic,
                                      const std::vector<double>& initial_lower,
                                      const std::vector<Eigen::VectorXd>& initial_witness,
-                                     const BranchAndBoundOptions& options) {
+                                     const BranchAndBoundOptions& options,
+                                     const std::vector<double>& known_upper) {
   const int n = static_cast<int>(domain.lower.size());
   if (domain.upper.size() != n || static_cast<int>(periodic.size()) != n)
     throw std::logic_error("MaximizeOverBox: domain and periodic flags differ in size");
   Search search(objectives, domain, periodic, options);
-  return search.Run(initial_lower, initial_witness);
+  return search.Run(initial_lower, initial_witness, known_upper);
 }
 
 }  // namespace robocert::analysis

@@ -73,7 +73,10 @@ struct BranchAndBoundResult {
 /// Maximises every objective over `domain`. `periodic[j]` says that every objective is
 /// 2π-periodic in q_j and that the domain's side j covers a whole period (then a monotone box
 /// never holds the maximum, whichever side it touches). `initial_lower`/`initial_witness` are
-/// attained values known beforehand (e.g. from Ipopt) and prune from the start.
+/// attained values known beforehand (e.g. from Ipopt) and prune from the start; `known_upper`
+/// (empty, or one per objective, +∞ where none) are sound upper bounds known beforehand (e.g.
+/// from a relaxation): an objective is settled once its attained side is within the gap target
+/// of min(own bound, known bound), and its result's upper side is that minimum.
 ///
 /// Method: best-first per objective with shared box evaluations: each objective keeps a heap of
 /// the boxes open for it, and the objectives take turns (round robin) choosing the next box,
@@ -87,6 +90,7 @@ BranchAndBoundResult MaximizeOverBox(const BoxObjectives& objectives, const Box&
                                      const std::vector<bool>& periodic,
                                      const std::vector<double>& initial_lower,
                                      const std::vector<Eigen::VectorXd>& initial_witness,
-                                     const BranchAndBoundOptions& options);
+                                     const BranchAndBoundOptions& options,
+                                     const std::vector<double>& known_upper = {});
 
 }  // namespace robocert::analysis

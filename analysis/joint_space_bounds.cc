@@ -26,6 +26,9 @@ constexpr int kMaxJoints = 8;
 constexpr int kMaxCornerJoints = 7;  // 2⁷ = 128 corners at most
 /// Share of a family's budget for the search seeded by screened points alone (phase 1).
 constexpr double kScreenedShare = 0.25;
+/// Share of the whole budget at most for the gravity relaxation, searched before the others
+/// (it has fewer joints and settles in a small fraction of it on the catalog robots).
+constexpr double kRelaxationShare = 0.1;
 
 std::string Number(double x) {
   std::ostringstream out;
@@ -45,9 +48,18 @@ struct Family {
   std::vector<std::string> status;                 ///< per objective: Ipopt's outcome
   std::vector<double> initial_lower;
   std::vector<Eigen::VectorXd> initial_witness;
+  /// Sound upper bounds from the gravity relaxation, per objective (+∞ where none), and what
+  /// that search cost (counted into this family's boxes and seconds).
+  std::vector<double> known_upper;
+  long relaxation_boxes{0};
+  /// This family's gap target as a share of the user's: the relaxation aims tighter, so that
+  /// the direct searches it caps can still meet the user's target.
+  double rel_gap_share{1.0};
+  double relaxation_seconds{0.0};
   std::vector<Eigen::VectorXd> ipopt_points;  ///< every Ipopt result (q then v)
   double ipopt_seconds{0.0};
   double search_seconds{0.0};  ///< both phases
+  long search_boxes{0};        ///< both phases
   /// The search runs over (q, θ), θ the angles of a unit vector (CoriolisDomain), and its
   /// points convert to and from the programs' (q, v).
   bool sphere{false};
@@ -241,6 +253,27 @@ void Polish(const RobotModel<double>& robot, const Box& box, const std::vector<E
   }
 }
 
+/// The relaxation's upper sides as known bounds of the gravity family (|g_a| ≤ ‖g⃗‖‖w_a‖) and
+/// of the gravity Jacobian family (|∂g_b/∂q_a| ≤ ‖a_a‖‖g⃗‖‖w_b‖), for 1 ≤ a ≤ b as
+/// MakeGravityRelaxationObjectives lays them out; none for a = 0 or ‖∂g/∂q‖₂.
+void CapGravityFamilies(const RobotModel<double>& robot, const Family& relaxation, Family* gravity,
+                        Family* jacobian) {
+  const int n = robot.dof();
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  auto w = [&](int b) { return b >= 1 ? relaxation.result.upper[b - 1] : kNone; };
+  gravity->known_upper.clear();
+  for (int a = 0; a < n; ++a) gravity->known_upper.push_back(w(a));
+  jacobian->known_upper.clear();
+  UpwardRounding rounding;
+  for (const auto& [a, b] : UpperTriangle(n))
+    jacobian->known_upper.push_back(std::sqrt(robot.joints[a].axis.squaredNorm()) * w(b));  // rounded up
+  jacobian->known_upper.push_back(kNone);
+  for (Family* f : {gravity, jacobian}) {
+    f->relaxation_boxes = relaxation.result.boxes;
+    f->relaxation_seconds = relaxation.result.seconds;
+  }
+}
+
 /// Sound attained values at every Ipopt point seed the search. @pre inside UpwardRounding.
 void SeedFromIpopt(Family* family, int n) {
   const int K = family->objectives->count();
@@ -278,8 +311,8 @@ Enclosure FromSearch(const Family& family, int k, const std::string& method, boo
   e.status = family.status[k];
   e.gap = RelativeGap(e.lower, e.upper);
   e.reached_gap = r.reached_gap[k];
-  e.boxes = r.boxes;
-  e.seconds = family.ipopt_seconds + family.search_seconds;
+  e.boxes = family.search_boxes + family.relaxation_boxes;
+  e.seconds = family.ipopt_seconds + family.search_seconds + family.relaxation_seconds;
   return e;
 }
 
@@ -375,7 +408,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
                      std::to_string(n));
 
   const Box user_box{box.lower, box.upper};
-  std::vector<Family> families(4);
+  std::vector<Family> families(5);
   families[0].name = "gravity";
   families[0].objectives = MakeGravityObjectives(robot);
   for (int i = 0; i < n; ++i)
@@ -397,6 +430,13 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   families[3].objectives = MakeCoriolisObjectives(robot);
   families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
   families[3].sphere = true;
+  // Searched first: its upper sides cap the two gravity families (MakeGravityRelaxationObjectives).
+  Family& relaxation = families[4];
+  relaxation.name = "gravity relaxation";
+  relaxation.objectives = MakeGravityRelaxationObjectives(robot);
+  relaxation.programs.resize(relaxation.objectives->count());
+  relaxation.status.assign(relaxation.programs.size(), "");
+  relaxation.rel_gap_share = 0.5;
 
   // The sound side. Unlimited revolute joints spanning a whole period are searched over
   // [lo, lo + 2π] rounded up, so the domain covers the circle and periodicity applies.
@@ -422,7 +462,7 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     UpwardRounding rounding;
     SeedFromIpopt(&family, n);
     BranchAndBoundOptions bb;
-    bb.rel_gap = options.rel_gap;
+    bb.rel_gap = family.rel_gap_share * options.rel_gap;
     bb.time_limit = budget;
     if (progress) {
       bb.progress = [&](long left, double gap) {
@@ -431,8 +471,9 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
       };
     }
     family.result = MaximizeOverBox(*family.objectives, family.domain, family.periodic, family.initial_lower,
-                                    family.initial_witness, bb);
+                                    family.initial_witness, bb, family.known_upper);
     family.search_seconds += family.result.seconds;
+    family.search_boxes += family.result.boxes;
   };
   // Phase 1: the search seeded by the best screened points, with a share of the budget; its
   // box centres improve the attained side as it goes. Phase 2, only for a family that did not
@@ -461,17 +502,28 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
       RunIpopt(robot, user_box, options, candidates, solver, true, deadline, &family);
     }
     family.ipopt_points.insert(family.ipopt_points.end(), witnesses.begin(), witnesses.end());
+    // Phase 2 searches from the whole box again: phase 1's upper sides stay known, so a short
+    // phase 2 never loosens them.
+    family.known_upper.resize(family.result.upper.size(), std::numeric_limits<double>::infinity());
+    for (size_t k = 0; k < family.result.upper.size(); ++k)
+      family.known_upper[k] = std::min(family.known_upper[k], family.result.upper[k]);
     search(family, std::max(budget - Seconds(begin), 0.0));
   };
   const auto searches = std::chrono::steady_clock::now();
+  if (relaxation.objectives->count() > 0) {
+    search(relaxation, kRelaxationShare * options.time_limit);
+    CapGravityFamilies(robot, relaxation, &families[0], &families[1]);
+  }
+  const int direct = 4;  // the families searched in their own right
+  const double budget = std::max(options.time_limit - Seconds(searches), 0.0);
   if (options.threads > 1) {
     std::vector<std::thread> threads;
-    for (Family& family : families) threads.emplace_back([&, f = &family] { run(*f, options.time_limit); });
+    for (int f = 0; f < direct; ++f) threads.emplace_back([&, f] { run(families[f], budget); });
     for (std::thread& t : threads) t.join();
   } else {
-    for (size_t f = 0; f < families.size(); ++f) {
+    for (int f = 0; f < direct; ++f) {
       const double left = std::max(options.time_limit - Seconds(searches), 0.0);
-      run(families[f], left / static_cast<double>(families.size() - f));
+      run(families[f], left / static_cast<double>(direct - f));
     }
   }
   JointSpaceBounds out;
@@ -483,11 +535,11 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   const std::string ipopt_unit = Starts(options, false);
 
   const Family& g = families[0];
-  const std::string g_method = ipopt_signs + " of ±g_i + interval branch-and-bound, mean-value form with the closed-form interval ∂g/∂q" + Collapsed(g.result);
+  const std::string g_method = ipopt_signs + " of ±g_i + interval branch-and-bound, mean-value form with the closed-form interval ∂g/∂q" + Collapsed(g.result) + "; for a ≥ 1, upper side the smaller of that search's and of ‖g⃗‖ max ‖w_a‖ over q_{a+1}…q_n (g_a = −w_a·γ_a, Cauchy–Schwarz with gravity γ_a in link frame a, of norm ‖g⃗‖ for every q_1…q_a; interval branch-and-bound, mean-value form of the squared norm)";
   for (int i = 0; i < n; ++i) out.gravity_abs_max.push_back(FromSearch(g, i, g_method, false));
 
   const Family& gj = families[1];
-  const std::string gj_method = ipopt_signs + " of ±∂g_i/∂q_j + interval branch-and-bound, mean-value form with interval forward-mode Jets of the closed-form ∂g/∂q" + Collapsed(gj.result);
+  const std::string gj_method = ipopt_signs + " of ±∂g_i/∂q_j + interval branch-and-bound, mean-value form with interval forward-mode Jets of the closed-form ∂g/∂q" + Collapsed(gj.result) + "; for 1 ≤ a ≤ b, upper side the smaller of that search's and of ‖a_a‖‖g⃗‖ max ‖w_b‖ over q_{b+1}…q_n (∂g_b/∂q_a = −(a_a × R_{a,b} w_b)·γ_a, Cauchy–Schwarz with gravity γ_a in link frame a, of norm ‖g⃗‖ for every q_1…q_a; rotations keep norms; interval branch-and-bound, mean-value form of the squared norm)";
   out.gravity_jacobian_abs_max.assign(n, std::vector<Enclosure>(n));
   for (size_t p = 0; p < pairs.size(); ++p) {
     const auto [i, j] = pairs[p];
@@ -516,7 +568,9 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   const Family& c = families[3];
   out.coriolis_constant = FromSearch(c, 0, ipopt_unit + " of ‖(xᵀΓ[k]x)_k‖² over (q, unit x) + interval branch-and-bound over (q, θ), x(θ) the unit vector in hyperspherical angles over half the sphere, of ‖(x(θ)ᵀΓ[k](q)x(θ))_k‖ (= k_c: the norm of the symmetric bilinear map (x, y) ↦ C(q, x)y is attained at x = y), y and ‖y‖² in mean-value form with Γ and ∂Γ/∂q from interval Jets, capped by sqrt(Σ_k ‖Γ[k]‖₂²) (Cauchy–Schwarz)" + Collapsed(c.result), false);
 
-  for (const Family& family : families) out.time_limit_hit = out.time_limit_hit || family.result.time_limit_hit;
+  // The relaxation's own limit is not the user's: it only caps, and what it left open the
+  // direct searches say.
+  for (int f = 0; f < direct; ++f) out.time_limit_hit = out.time_limit_hit || families[f].result.time_limit_hit;
   out.seconds = Seconds(start);
   return out;
 }

@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "models/local_frame_gravity_impl.h"
+
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
@@ -37,6 +39,29 @@ TEST(LocalFrameGravity, EqualsBaseFrameGravityAndJacobianInDouble) {
     const Eigen::VectorXd q = RandomState(robot.dof(), rng);
     EXPECT_LT((LocalFrameGravityJacobian(robot, q) - GravityJacobian(robot, q)).norm(), 1e-10) << name;
     EXPECT_LT((LocalFrameGravity(robot, q) - Gravity(robot, q)).norm(), 1e-10) << name;
+  }
+}
+
+// The facts behind the gravity relaxation (analysis/bound_objectives.h): g_a = −w_a · γ_a with
+// ‖γ_a‖ = ‖g⃗‖, and w_a does not change when q_0…q_a do. On random chains, one with a
+// prismatic joint; round-off tolerances.
+TEST(LocalFrameGravity, MomentVectorsIgnoreTheProximalJoints) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + trial % 7;
+    const RobotModel<double> robot = RandomChain(n, rng, trial % 3 == 0 ? trial % n : -1);
+    const Eigen::VectorXd q = RandomState(n, rng);
+    const local_frame::GravityTerms<double> t = local_frame::Terms(robot, q);
+    const Eigen::VectorXd g = Gravity(robot, q);
+    const double scale = 1.0 + g.norm();
+    for (int a = 0; a < n; ++a) {
+      SCOPED_TRACE("trial " + std::to_string(trial) + ", a = " + std::to_string(a));
+      EXPECT_NEAR(t.gamma[a].norm(), robot.gravity.norm(), 1e-12);
+      EXPECT_NEAR(-t.w[a].dot(t.gamma[a]), g[a], 1e-11 * scale);
+      Eigen::VectorXd moved = RandomState(n, rng);
+      moved.tail(n - a - 1) = q.tail(n - a - 1);  // q_0…q_a change, the rest stay
+      EXPECT_LT((local_frame::Terms(robot, moved).w[a] - t.w[a]).norm(), 1e-12 * scale);
+    }
   }
 }
 
