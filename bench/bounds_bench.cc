@@ -6,6 +6,8 @@
 /// of 7 joints is out of reach); `<q>_grid_s_to_reach` the seconds the grid, refined by
 /// doubling, needed to reach the enclosure's attained side to 1e-6 relative (−1: not within
 /// the cap of points). Quantities: g_i = max|g_i|, M11 = max|M_11|, lmin = min λ_min(M).
+/// `bounds` counts every enclosure (each matrix entry once, row sums included) and
+/// `bounds_within_gap` those that met the gap target.
 /// The grid's best is never a sound bound; the enclosure is.
 
 #include <benchmark/benchmark.h>
@@ -85,16 +87,32 @@ void Report(benchmark::State& state, const analysis::JointSpaceBounds& b) {
   put("kg", b.gravity_lipschitz);
   put("kc", b.coriolis_constant);
   state.counters["time_limit_hit"] = b.time_limit_hit ? 1.0 : 0.0;
+  // Of every enclosure (each matrix entry once, row sums included): how many met the gap target.
+  int total = 0, within = 0;
+  auto count = [&](const analysis::Enclosure& e) {
+    ++total;
+    within += e.reached_gap ? 1 : 0;
+  };
+  for (const auto* row : {&b.gravity_abs_max, &b.gravity_jacobian_row_sum, &b.inertia_row_sum})
+    for (const analysis::Enclosure& e : *row) count(e);
+  for (const auto* matrix : {&b.gravity_jacobian_abs_max, &b.inertia_abs_max})
+    for (size_t i = 0; i < matrix->size(); ++i)
+      for (size_t j = i; j < (*matrix)[i].size(); ++j) count((*matrix)[i][j]);
+  for (const analysis::Enclosure* e : {&b.gravity_lipschitz, &b.inertia_eigen_min, &b.inertia_eigen_max, &b.coriolis_constant})
+    count(*e);
+  state.counters["bounds"] = total;
+  state.counters["bounds_within_gap"] = within;
 }
 
 void AllBounds(benchmark::State& state, const std::string& robot_name, double time_limit, int grid_joint,
-               long grid_points, long grid_cap, bool polish = false) {
+               long grid_points, long grid_cap, bool polish = false, int threads = 1) {
   const models::RobotModel<double> robot = models::LoadRobot(robot_name);
   const models::JointBox box = models::DefaultJointBox(robot);
   analysis::BoundsOptions options;
   options.rel_gap = 1e-3;
   options.time_limit = time_limit;
   options.polish = polish;
+  options.threads = threads;
   analysis::JointSpaceBounds bounds;
   for (auto _ : state) {
     bounds = analysis::ComputeJointSpaceBounds(robot, box, options);
@@ -128,7 +146,8 @@ void BM_CiceseAllBoundsPolished(benchmark::State& state) {
 BENCHMARK(BM_CiceseAllBoundsPolished)->Unit(benchmark::kMillisecond);
 
 /// iiwa14: every bound at rel-gap 1e-3 with the 60 s budget, one iteration.
-void BM_Iiwa14AllBounds(benchmark::State& state) { AllBounds(state, "iiwa14", 60.0, 1, 1L << 16, 1L << 20); }
+// On 2 cores, as the goal says: the four searches run in concurrent threads.
+void BM_Iiwa14AllBounds(benchmark::State& state) { AllBounds(state, "iiwa14", 60.0, 1, 1L << 16, 1L << 20, false, 2); }
 BENCHMARK(BM_Iiwa14AllBounds)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
