@@ -14,7 +14,9 @@
 #include "analysis/interval_matrix.h"
 #include "models/catalog.h"
 #include "models/gravity.h"
+#include "models/local_frame_gravity_impl.h"
 #include "models/scalars.h"
+#include "tests/support/test_robots.h"
 
 namespace robocert::analysis {
 namespace {
@@ -40,31 +42,107 @@ BranchAndBoundResult Relaxation(const RobotModel<double>& robot, const BoxObject
   return MaximizeOverBox(objectives, domain, periodic, {}, {}, options);
 }
 
-// |g_a| ≤ ‖g⃗‖ max‖w_a‖ and |∂g_b/∂q_a| ≤ ‖a_a‖ ‖g⃗‖ max‖w_b‖ (a ≤ b, b ≥ 1) for every sampled
-// configuration, evaluated about the base origin in double (models/gravity.h, independent of
-// the local-frame code the relaxation uses); 1e-12 N·m of round-off in the sample.
-TEST(GravityRelaxation, CapsEverySampledGravityTermOnEveryCatalogRobot) {
+/// |g_a| ≤ ‖g⃗‖ max‖w_a‖ and |∂g_b/∂q_a| ≤ ‖a_a‖ ‖g⃗‖ max‖w_b‖ (a ≤ b, b ≥ 1) at every sampled
+/// configuration, evaluated about the base origin in double (models/gravity.h, independent of
+/// the local-frame code the relaxation uses); 1e-12 N·m of round-off in the sample. Returns the
+/// relaxation's search.
+BranchAndBoundResult ExpectCapsSampledTerms(const RobotModel<double>& robot) {
+  const int n = robot.dof();
+  const std::unique_ptr<BoxObjectives> objectives = MakeGravityRelaxationObjectives(robot);
+  EXPECT_EQ(objectives->count(), n - 1);
+  if (n == 1) return {};
+  const BranchAndBoundResult r = Relaxation(robot, *objectives);
+  const models::JointBox box = models::DefaultJointBox(robot);
+  std::mt19937 rng(11);
+  for (int sample = 0; sample < 5000; ++sample) {
+    Eigen::VectorXd q(n);
+    for (int j = 0; j < n; ++j) q[j] = std::uniform_real_distribution<double>(box.lower[j], box.upper[j])(rng);
+    const Eigen::VectorXd g = models::Gravity(robot, q);
+    const Eigen::MatrixXd G = models::GravityJacobian(robot, q);
+    for (int b = 1; b < n; ++b) {
+      EXPECT_LE(std::abs(g[b]), r.upper[b - 1] + 1e-12) << "g_" << b;
+      for (int a = 0; a <= b; ++a)
+        EXPECT_LE(std::abs(G(a, b)), robot.joints[a].axis.norm() * r.upper[b - 1] + 1e-12) << a << "," << b;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  return r;
+}
+
+TEST(GravityRelaxation, CapsEverySampledGravityTermAndSettlesOnEveryCatalogRobot) {
   for (const std::string& name : models::CatalogNames()) {
     SCOPED_TRACE(name);
     const RobotModel<double> robot = models::LoadRobot(name);
+    const BranchAndBoundResult r = ExpectCapsSampledTerms(robot);
+    for (size_t k = 0; k < r.reached_gap.size(); ++k) EXPECT_TRUE(r.reached_gap[k]) << "w_" << k + 1;
+  }
+}
+
+// General axes, offsets and gravity direction, with and without a prismatic joint (whose w_a
+// is its distal mass times its axis).
+TEST(GravityRelaxation, CapsEverySampledGravityTermOnRandomChains) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ExpectCapsSampledTerms(testing::RandomChain(2 + trial % 3, rng, trial % 2 == 1 ? 1 : -1));
+  }
+}
+
+/// ‖g⃗‖ ‖w_a(q)‖ for a = 1…n−1 in double, from the link-frame terms.
+std::vector<double> RelaxedValues(const RobotModel<double>& robot, const Eigen::VectorXd& q) {
+  const models::local_frame::GravityTerms<double> t = models::local_frame::Terms(robot, q);
+  std::vector<double> out;
+  for (int a = 1; a < robot.dof(); ++a) out.push_back(robot.gravity.norm() * t.w[a].norm());
+  return out;
+}
+
+// Each box's bound, not only the search's result (whose upper side the attained values prop
+// up): on random boxes of iiwa14 and of random chains, every sampled value lies below `upper`,
+// the centre's value above `centre_lower`, and sensitivity bounds the change between two
+// samples (mean-value theorem); 1e-12 of round-off.
+TEST(GravityRelaxation, EveryBoxBoundEnclosesSampledValues) {
+  std::mt19937 rng(3);
+  std::vector<RobotModel<double>> robots = {models::LoadRobot("iiwa14")};
+  for (int trial = 0; trial < 3; ++trial) robots.push_back(testing::RandomChain(3 + trial, rng, trial == 1 ? 2 : -1));
+  for (const RobotModel<double>& robot : robots) {
+    SCOPED_TRACE(robot.name);
     const int n = robot.dof();
     const std::unique_ptr<BoxObjectives> objectives = MakeGravityRelaxationObjectives(robot);
-    ASSERT_EQ(objectives->count(), n - 1);
-    if (n == 1) continue;
-    const BranchAndBoundResult r = Relaxation(robot, *objectives);
-    for (int k = 0; k < n - 1; ++k) EXPECT_TRUE(r.reached_gap[k]) << "w_" << k + 1;
-    const models::JointBox box = models::DefaultJointBox(robot);
-    std::mt19937 rng(11);
-    for (int sample = 0; sample < 5000; ++sample) {
-      Eigen::VectorXd q(n);
-      for (int j = 0; j < n; ++j) q[j] = std::uniform_real_distribution<double>(box.lower[j], box.upper[j])(rng);
-      const Eigen::VectorXd g = models::Gravity(robot, q);
-      const Eigen::MatrixXd G = models::GravityJacobian(robot, q);
-      for (int b = 1; b < n; ++b) {
-        ASSERT_LE(std::abs(g[b]), r.upper[b - 1] + 1e-12) << "g_" << b;
-        for (int a = 0; a <= b; ++a)
-          ASSERT_LE(std::abs(G(a, b)), robot.joints[a].axis.norm() * r.upper[b - 1] + 1e-12) << a << "," << b;
+    const int K = objectives->count();
+    const models::JointBox limits = models::DefaultJointBox(robot);
+    std::vector<ObjectiveBound> bounds(K);
+    for (int trial = 0; trial < 100; ++trial) {
+      Box box{Eigen::VectorXd(n), Eigen::VectorXd(n)};
+      for (int j = 0; j < n; ++j) {
+        const double w = std::uniform_real_distribution<double>(0.01, 0.5)(rng);
+        const double c = std::uniform_real_distribution<double>(limits.lower[j], limits.upper[j] - w)(rng);
+        box.lower[j] = c;
+        box.upper[j] = c + w;
       }
+      {
+        UpwardRounding rounding;
+        objectives->Bound(box, std::vector<char>(K, 1), &bounds);
+      }
+      const Eigen::VectorXd centre = 0.5 * (box.lower + box.upper);
+      const std::vector<double> at_centre = RelaxedValues(robot, centre);
+      Eigen::VectorXd previous;
+      std::vector<double> previous_values;
+      for (int sample = 0; sample < 30; ++sample) {
+        Eigen::VectorXd q(n);
+        for (int j = 0; j < n; ++j) q[j] = std::uniform_real_distribution<double>(box.lower[j], box.upper[j])(rng);
+        const std::vector<double> values = RelaxedValues(robot, q);
+        for (int k = 0; k < K; ++k) {
+          EXPECT_LE(values[k], bounds[k].upper + 1e-12) << "w_" << k + 1;
+          if (sample > 0) {
+            const double change = bounds[k].sensitivity.dot((q - previous).cwiseAbs());
+            EXPECT_LE(std::abs(values[k] - previous_values[k]), change + 1e-12) << "w_" << k + 1;
+          }
+        }
+        previous = q;
+        previous_values = values;
+      }
+      for (int k = 0; k < K; ++k) EXPECT_LE(bounds[k].centre_lower, at_centre[k] + 1e-12);
+      if (::testing::Test::HasFailure()) return;
     }
   }
 }
