@@ -148,7 +148,8 @@ struct ExtremumSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
 };
 
-ExtremumSolver::ExtremumSolver(const IpoptSettings& settings) : impl_(std::make_unique<Impl>()) {
+ExtremumSolver::ExtremumSolver(const IpoptSettings& settings)
+    : impl_(std::make_unique<Impl>()), max_iterations_(settings.max_iterations) {
   impl_->app = IpoptApplicationFactory();
   Ipopt::OptionsList& options = *impl_->app->Options();
   options.SetIntegerValue("print_level", 0);
@@ -184,9 +185,15 @@ ExtremumResult ExtremumSolver::Maximize(const SmoothProgram& program,
       ++result.skipped;
       continue;
     }
+    // Past the deadline the one solve left is short: it still climbs from the best start, but
+    // a caller's time limit is overrun by a few iterations per program, not by whole solves.
+    const bool late = std::chrono::steady_clock::now() >= deadline;
+    impl_->app->Options()->SetIntegerValue(
+        "max_iter", late ? std::min(kIterationsAfterDeadline, max_iterations_) : max_iterations_);
     Ipopt::SmartPtr<ProgramTnlp> tnlp = new ProgramTnlp(program, Feasible(program, start));
     const Ipopt::ApplicationReturnStatus status =
         impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    if (late && status == Ipopt::Maximum_Iterations_Exceeded) ++result.cut;
     ++result.runs;
     if (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) {
       ++result.succeeded;
@@ -199,6 +206,9 @@ ExtremumResult ExtremumSolver::Maximize(const SmoothProgram& program,
                   " succeeded";
   if (result.skipped > 0)
     result.status += ", " + std::to_string(result.skipped) + " not run (time limit)";
+  if (result.cut > 0)
+    result.status += ", " + std::to_string(result.cut) + " cut at " + std::to_string(kIterationsAfterDeadline) +
+                     " iterations (time limit)";
   for (const auto& [name, count] : failures) result.status += ", " + std::to_string(count) + " " + name;
   return result;
 }

@@ -37,8 +37,12 @@ struct ExtremumResult {
   int runs{0};           ///< starts tried
   int succeeded{0};      ///< runs ending in Solve_Succeeded or Solved_To_Acceptable_Level
   int skipped{0};        ///< starts not run because the deadline had passed
+  int cut{0};            ///< runs stopped at kIterationsAfterDeadline (begun after the deadline)
   std::string status;    ///< e.g. "Ipopt: 8/8 succeeded" or the first failure's status name
 };
+
+/// Iterations of a local solve begun after the caller's deadline.
+constexpr int kIterationsAfterDeadline = 10;
 
 /// Ipopt wrapper, one application reused for many solves. Not thread-safe (MUMPS is not).
 class ExtremumSolver {
@@ -50,9 +54,9 @@ class ExtremumSolver {
 
   /// Runs Ipopt from every start and returns the best point. A failed run is counted, not
   /// thrown; the starts themselves are candidates too (a run never makes the result worse).
-  /// After `deadline` (a caller's time limit) only the first start is run, so the result is
-  /// always a local maximum from the best start; the starts left are still considered as
-  /// points, and counted in `skipped`.
+  /// After `deadline` (a caller's time limit) only the first start is run, and for at most
+  /// kIterationsAfterDeadline iterations, so the result always improves on the best start; the
+  /// starts left are still considered as points, and counted in `skipped` (cut runs in `cut`).
   /// @pre called with the FPU in round-to-nearest (outside UpwardRounding).
   ExtremumResult Maximize(const SmoothProgram& program, const std::vector<Eigen::VectorXd>& starts,
                           std::chrono::steady_clock::time_point deadline =
@@ -61,6 +65,7 @@ class ExtremumSolver {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  int max_iterations_;
 };
 
 }  // namespace robocert::analysis

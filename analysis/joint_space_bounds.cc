@@ -106,7 +106,7 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
   const int n = robot.dof();
   family->status.assign(family->programs.size(), "");
   for (size_t k = 0; k < family->programs.size(); ++k) {
-    int runs = 0, succeeded = 0, skipped = 0;
+    int runs = 0, succeeded = 0, skipped = 0, cut = 0;
     std::string failures;
     // Rank the candidates for every program (both signs of |f|) first.
     std::vector<SmoothProgram> programs;
@@ -145,6 +145,7 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
       runs += result.runs;
       succeeded += result.succeeded;
       skipped += result.skipped;
+      cut += result.cut;
       if (result.succeeded < result.runs) failures += " [" + result.status + "]";
       if (result.x.size() == m) {
         Eigen::VectorXd point = Eigen::VectorXd::Zero(2 * n);
@@ -157,6 +158,10 @@ void RunIpopt(const RobotModel<double>& robot, const Box& box, const BoundsOptio
                                     (skipped > 0 ? ", " + std::to_string(skipped) +
                                                        " starts not run (time limit)"
                                                  : "") +
+                                    (cut > 0 ? ", " + std::to_string(cut) + " runs cut at " +
+                                                   std::to_string(kIterationsAfterDeadline) +
+                                                   " iterations (time limit)"
+                                             : "") +
                                     failures
                               : "settled from screened points and box centres; Ipopt not needed";
   }
