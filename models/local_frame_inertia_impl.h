@@ -19,13 +19,54 @@ struct BodyInertia {
   Matrix3<T> Ibar;   ///< [kg·m²]
 };
 
-/// The same body about the origin of frame A, in A, given B's orientation R and origin p in A:
-/// Ī_A = R Ī_B Rᵀ + m (|p|² 1 − p pᵀ) + 2 (p · u) 1 − p uᵀ − u pᵀ, u = R h_B.
+/// R A Rᵀ for a symmetric A and R = R_PJ Rot(axis, q), the orientation of a revolute joint's
+/// child frame in its parent. About a coordinate axis e_k, A splits into what the rotation
+/// leaves alone (A_kk and the mean of the other two diagonal entries), a vector (A_ak, A_bk)
+/// that turns by q, and a deviator (A_aa − A_bb)/2, A_ab that turns by 2q: only the last two
+/// meet sin and cos. The plain product R A Rᵀ multiplies the invariant part by them too, and
+/// over an interval of q its terms, which cancel exactly, widen the enclosure instead (the
+/// dependency problem): for a subtree nearly symmetric about the axis (iiwa14's arm turning
+/// about its own length) the interval ∂M/∂q came out 50× too wide. Equal in exact arithmetic.
+/// Other axes, and prismatic joints (R = R_PJ), take the plain product.
 template <typename T>
-BodyInertia<T> ToParent(const BodyInertia<T>& b, const Matrix3<T>& R, const Vector3<T>& p) {
+Matrix3<T> Rotated(const Matrix3<T>& A, const Matrix3<T>& R, const Joint<T>& joint, const T& q) {
+  int k = -1;
+  if (joint.type == JointType::kRevolute) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      if (IsExactly(joint.axis[a], 0.0) && IsExactly(joint.axis[b], 0.0) &&
+          (IsExactly(joint.axis[axis], 1.0) || IsExactly(joint.axis[axis], -1.0)))
+        k = axis;
+    }
+  }
+  if (k < 0) return StructuredProduct(StructuredProduct(R, A), Matrix3<T>(R.transpose()));
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const T theta = IsExactly(joint.axis[k], 1.0) ? q : T(-q);
+  T s, c, s2, c2;
+  SinCos(theta, &s, &c);
+  SinCos(T(theta + theta), &s2, &c2);  // 2θ exactly (doubling is exact in floating point)
+  const T mean = T(0.5) * (A(a, a) + A(b, b));
+  const T d = T(0.5) * (A(a, a) - A(b, b));
+  const T e = A(a, b);
+  const T d_turned = d * c2 - e * s2;
+  Matrix3<T> B;
+  B(k, k) = A(k, k);
+  B(a, k) = B(k, a) = c * A(a, k) - s * A(b, k);
+  B(b, k) = B(k, b) = s * A(a, k) + c * A(b, k);
+  B(a, a) = mean + d_turned;
+  B(b, b) = mean - d_turned;
+  B(a, b) = B(b, a) = d * s2 + e * c2;
+  return StructuredProduct(StructuredProduct(joint.R_PJ, B), Matrix3<T>(joint.R_PJ.transpose()));
+}
+
+/// The same body about the origin of frame A, in A, given B's orientation R and origin p in A:
+/// Ī_A = R Ī_B Rᵀ + m (|p|² 1 − p pᵀ) + 2 (p · u) 1 − p uᵀ − u pᵀ, u = R h_B, with R the
+/// rotation of `joint` at `q` (see Rotated).
+template <typename T>
+BodyInertia<T> ToParent(const BodyInertia<T>& b, const Matrix3<T>& R, const Vector3<T>& p,
+                        const Joint<T>& joint, const T& q) {
   const Vector3<T> u = StructuredProduct(R, b.h);
-  const Matrix3<T> Rt = R.transpose();
-  Matrix3<T> I = StructuredProduct(StructuredProduct(R, b.Ibar), Rt);
+  Matrix3<T> I = Rotated(b.Ibar, R, joint, q);
   const T pu = p.dot(u), pp = p.dot(p);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
@@ -61,7 +102,8 @@ MatrixX<T> LocalFrameInertia(const RobotModel<T>& robot, const VectorX<T>& q) {
     BodyInertia<T> body{link.mass, Vector3<T>(c * link.mass),
                         Matrix3<T>(link.inertia + (Matrix3<T>::Identity() * c.squaredNorm() - c * c.transpose()) * link.mass)};
     if (j + 1 < n) {
-      const BodyInertia<T> child = local_frame::ToParent(composite[j + 1], R[j + 1], p[j + 1]);
+      const BodyInertia<T> child =
+          local_frame::ToParent(composite[j + 1], R[j + 1], p[j + 1], robot.joints[j + 1], q[j + 1]);
       body.mass += child.mass;
       body.h += child.h;
       body.Ibar += child.Ibar;

@@ -7,6 +7,8 @@
 
 #include <random>
 
+#include "models/local_frame_inertia_impl.h"
+
 #include <gtest/gtest.h>
 
 #include "models/catalog.h"
@@ -37,11 +39,56 @@ TEST(LocalFrameInertia, EqualsBaseFrameInertiaInDouble) {
   }
 }
 
+/// The chain with every axis replaced by a random ±x, ±y or ±z, which local_frame::Rotated turns
+/// by its invariant, vector and deviator parts (RandomChain's general axes take the plain product).
+RobotModel<double> WithCoordinateAxes(RobotModel<double> robot, std::mt19937& rng) {
+  for (Joint<double>& joint : robot.joints) {
+    joint.axis = Eigen::Vector3d::Zero();
+    joint.axis[std::uniform_int_distribution<int>(0, 2)(rng)] = rng() % 2 == 0 ? 1.0 : -1.0;
+  }
+  return robot;
+}
+
+TEST(LocalFrameInertia, CoordinateAxesGiveTheBaseFrameInertiaInDouble) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 2 + trial % 6;
+    const RobotModel<double> robot = WithCoordinateAxes(RandomChain(n, rng, trial % 4 == 0 ? 1 : -1), rng);
+    const Eigen::VectorXd q = RandomState(n, rng);
+    const Eigen::MatrixXd M = Inertia(robot, q);
+    EXPECT_LT((LocalFrameInertia(robot, q) - M).norm(), 1e-11 * (1.0 + M.norm())) << trial;
+  }
+}
+
+// The reason for that split: a body symmetric about the joint axis keeps its inertia exactly
+// (width 0) over a whole interval of angles, where R A Rᵀ with interval R widens every entry.
+TEST(LocalFrameInertia, TurningABodySymmetricAboutTheAxisStaysExact) {
+  Joint<Interval> joint;
+  joint.axis = Vector3<Interval>(Interval(0.0), Interval(0.0), Interval(1.0));
+  const Interval q(-1.0, 2.0);
+  Matrix3<Interval> A = Matrix3<Interval>::Zero();
+  A(0, 0) = A(1, 1) = Interval(2.0);
+  A(2, 2) = Interval(5.0);
+  UpwardRounding rounding;
+  const Matrix3<Interval> R = AxisRotation(joint.axis, q);
+  const Matrix3<Interval> turned = local_frame::Rotated(A, R, joint, q);
+  const Matrix3<Interval> plain = R * A * R.transpose();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(turned(i, j).lower(), A(i, j).lower()) << i << "," << j;
+      EXPECT_EQ(turned(i, j).upper(), A(i, j).upper()) << i << "," << j;
+    }
+  }
+  EXPECT_GT(plain(0, 0).upper() - plain(0, 0).lower(), 1.0);
+}
+
+// Half the chains with coordinate axes, so both ways of turning an inertia are checked.
 TEST(LocalFrameInertia, IntervalsEncloseSampledValuesAndIgnoreTheFirstJoint) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 30; ++trial) {
     const int n = 1 + trial % 7;
-    const RobotModel<double> robot = RandomChain(n, rng, trial % 4 == 1 ? 0 : -1);
+    RobotModel<double> robot = RandomChain(n, rng, trial % 4 == 1 ? 0 : -1);
+    if (trial % 2 == 1) robot = WithCoordinateAxes(robot, rng);
     const Eigen::VectorXd c = RandomState(n, rng, 2.0);
     const Eigen::VectorXd r = Eigen::VectorXd::Constant(n, 0.05 + 0.1 * (trial % 5));
     const Eigen::VectorXd lo = c - r, hi = c + r;
