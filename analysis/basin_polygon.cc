@@ -1,9 +1,12 @@
 #include "analysis/basin_polygon.h"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Simple_cartesian.h>
@@ -21,11 +24,42 @@ using Polygon = CGAL::Polygon_2<Kernel>;
 constexpr std::array<int, 4> kDx{1, 0, -1, 0};
 constexpr std::array<int, 4> kDy{0, 1, 0, -1};
 
-// A closed boundary loop on the corner lattice: its vertices (u, v) and the first edge.
+// A closed boundary loop on the corner lattice, in lattice units: a simple polygon.
 struct Loop {
-  Polygon polygon;  // in lattice units
-  int start_u{0}, start_v{0}, start_direction{0};
+  Polygon polygon;
 };
+
+/// The traced cycle of corners split where it passes a corner twice (a region pinched where two
+/// cells touch at a corner only): each piece is a simple polygon, as CGAL's orientation and
+/// point location require, and together they bound the same cells.
+std::vector<Loop> SimplePieces(const std::vector<std::pair<int, int>>& cycle) {
+  std::vector<Loop> pieces;
+  std::vector<std::pair<int, int>> open;  // the path not yet closed into a piece
+  for (const std::pair<int, int>& corner : cycle) {
+    auto seen = std::find(open.begin(), open.end(), corner);
+    if (seen != open.end()) {
+      Loop piece;
+      for (auto it = seen; it != open.end(); ++it) piece.polygon.push_back(Point(it->first, it->second));
+      pieces.push_back(std::move(piece));
+      open.erase(seen + 1, open.end());
+    } else {
+      open.push_back(corner);
+    }
+  }
+  Loop last;
+  for (const auto& [u, v] : open) last.polygon.push_back(Point(u, v));
+  pieces.push_back(std::move(last));
+  return pieces;
+}
+
+/// A point strictly inside a clockwise loop (a hole): a quarter cell to the right of the middle
+/// of its first unit edge.
+Point InsideHole(const Polygon& hole) {
+  const Point& a = hole.vertex(0);
+  const Point& b = hole.vertex(1);
+  const double dx = (b.x() > a.x()) - (b.x() < a.x()), dy = (b.y() > a.y()) - (b.y() < a.y());
+  return Point(a.x() + 0.5 * dx + 0.25 * dy, a.y() + 0.5 * dy - 0.25 * dx);
+}
 
 Polygon ToPolygon(const Eigen::Matrix2Xd& vertices) {
   Polygon polygon;
@@ -79,10 +113,7 @@ std::vector<RegionPolygon> CellUnionPolygons(const std::vector<char>& cells, int
     for (int u = 0; u < corners; ++u) {
       for (int d0 = 0; d0 < 4; ++d0) {
         if (!(out[corner(u, v)] & (1 << d0)) || (used[corner(u, v)] & (1 << d0))) continue;
-        Loop loop;
-        loop.start_u = u;
-        loop.start_v = v;
-        loop.start_direction = d0;
+        std::vector<std::pair<int, int>> cycle;  // the corners where the loop turns
         int cu = u, cv = v, d = d0;
         while (true) {
           used[corner(cu, cv)] |= static_cast<unsigned char>(1 << d);
@@ -97,12 +128,12 @@ std::vector<RegionPolygon> CellUnionPolygons(const std::vector<char>& cells, int
             }
           }
           if (next < 0) throw std::logic_error("CellUnionPolygons: open boundary");
-          if (next != d) loop.polygon.push_back(Point(cu, cv));  // a vertex where it turns
+          if (next != d) cycle.emplace_back(cu, cv);  // a vertex where it turns
           if (cu == u && cv == v && next == d0) break;
           d = next;
         }
-        (loop.polygon.orientation() == CGAL::COUNTERCLOCKWISE ? outers : holes)
-            .push_back(std::move(loop));
+        // The signed area (exact on the lattice) says outer (counter-clockwise) or hole.
+        for (Loop& piece : SimplePieces(cycle)) (piece.polygon.area() > 0.0 ? outers : holes).push_back(std::move(piece));
       }
     }
   }
@@ -112,10 +143,7 @@ std::vector<RegionPolygon> CellUnionPolygons(const std::vector<char>& cells, int
     region[k].area = outers[k].polygon.area() * h * h;
   }
   for (const Loop& hole : holes) {
-    // A point strictly inside the hole: a quarter cell to the right of its first edge's middle.
-    const int d = hole.start_direction;
-    const Point probe(hole.start_u + 0.5 * kDx[d] + 0.25 * kDy[d],
-                      hole.start_v + 0.5 * kDy[d] - 0.25 * kDx[d]);
+    const Point probe = InsideHole(hole.polygon);
     std::size_t owner = outers.size();
     double owner_area = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < outers.size(); ++k) {

@@ -70,6 +70,17 @@ TEST(CellUnionPolygons, AreaAndMembershipMatchTheCellsOnRandomPatterns) {
     double area = 0.0;
     for (const RegionPolygon& piece : region) area += piece.area;
     EXPECT_NEAR(area, count * h * h, 1e-12);
+    // Every polygon simple, as CGAL requires (checked only in builds with assertions): where
+    // cells touch at a corner alone, no loop passes that corner twice.
+    auto expect_no_repeated_corner = [](const Eigen::Matrix2Xd& polygon) {
+      for (Eigen::Index i = 0; i < polygon.cols(); ++i)
+        for (Eigen::Index j = i + 1; j < polygon.cols(); ++j)
+          EXPECT_FALSE(polygon.col(i).isApprox(polygon.col(j), 1e-12)) << "corner " << polygon.col(i).transpose();
+    };
+    for (const RegionPolygon& piece : region) {
+      expect_no_repeated_corner(piece.outer);
+      for (const Eigen::Matrix2Xd& hole : piece.holes) expect_no_repeated_corner(hole);
+    }
     for (int b = 0; b < grid; ++b) {
       for (int a = 0; a < grid; ++a) {
         EXPECT_EQ(RegionContains(region, 1.0 + a * h, 1.0 + b * h), cells[a + grid * b] != 0);
