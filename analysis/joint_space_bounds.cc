@@ -197,15 +197,16 @@ Eigen::VectorXd ProgramPoint(const Family& family, const Eigen::VectorXd& witnes
 }
 
 /// Raises the attained side of a finished search to the local maxima Ipopt finds from its
-/// witnesses: one local solve per objective, from the witness, of the program (sign of |f|)
+/// witnesses: one local solve per objective in `which`, from the witness, of the program (sign of |f|)
 /// largest there; a program with a unit vector the search does not carry starts from the
 /// candidates' unit vector that is best at the witness. The sound side is unchanged.
 void Polish(const RobotModel<double>& robot, const Box& box, const std::vector<Eigen::VectorXd>& candidates,
-            ExtremumSolver& solver, Family* family) {
+            ExtremumSolver& solver, const std::vector<char>& which, Family* family) {
   const auto start = std::chrono::steady_clock::now();
   const int n = robot.dof();
   std::vector<Eigen::VectorXd> points;
   for (size_t k = 0; k < family->programs.size(); ++k) {
+    if (!which[k]) continue;
     Eigen::VectorXd p = ProgramPoint(*family, family->result.witness[k], n);
     if (p.size() == 0) continue;
     SmoothProgram best;
@@ -279,6 +280,19 @@ void CapGravityFamilies(const RobotModel<double>& robot, const Family& relaxatio
   }
 }
 
+/// The objectives a known cap settled while their attained side stayed more than half the gap
+/// target below it: the search stopped before its box centres found the maximum, so Ipopt
+/// from the witness is worth its solve there (and nowhere else, unless `--polish`).
+std::vector<char> SettledOnTheCap(const Family& family, double rel_gap) {
+  std::vector<char> out(family.programs.size(), 0);
+  for (size_t k = 0; k < out.size() && k < family.known_upper.size(); ++k) {
+    const double lower = family.result.lower[k];
+    out[k] = std::isfinite(family.known_upper[k]) && std::isfinite(lower) &&
+             family.known_upper[k] - lower > 0.5 * rel_gap * std::abs(lower);
+  }
+  return out;
+}
+
 /// Sound attained values at every Ipopt point seed the search. @pre inside UpwardRounding.
 void SeedFromIpopt(Family* family, int n) {
   const int K = family->objectives->count();
@@ -324,7 +338,8 @@ Enclosure FromSearch(const Family& family, int k, const std::string& method, boo
 std::string Starts(const BoundsOptions& options, bool signs) {
   return "attained side: interval values at the best of " + std::to_string(options.screening_points) +
          " screened Halton points and the box corners and at the search's box centres" +
-         (options.polish ? ", raised by Ipopt (exact Jet gradients) from the settled search's witness" : "") +
+         (options.polish ? ", raised by Ipopt (exact Jet gradients) from the settled search's witness"
+                         : ", raised by Ipopt from the witness where a relaxation's cap settled the search with the attained side more than half the gap below it") +
          "; a search that did not settle within " + std::to_string(static_cast<int>(100 * kScreenedShare)) +
          " % of its budget gets Ipopt multistart (" + std::to_string(options.starts) + " starts" +
          (signs ? " per sign" : "") + ") from the screened points and its witnesses, then searches on "
@@ -490,9 +505,11 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     RunIpopt(robot, user_box, options, candidates, solver, false, deadline, &family);
     search(family, kScreenedShare * budget);
     if (!family.result.time_limit_hit) {
-      if (options.polish) {
+      const std::vector<char> which =
+          options.polish ? std::vector<char>(family.programs.size(), 1) : SettledOnTheCap(family, options.rel_gap);
+      if (std::find(which.begin(), which.end(), 1) != which.end()) {
         std::lock_guard<std::mutex> lock(ipopt_mutex);
-        Polish(robot, user_box, candidates, solver, &family);
+        Polish(robot, user_box, candidates, solver, which, &family);
       }
       return;
     }

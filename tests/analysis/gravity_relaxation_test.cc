@@ -12,6 +12,8 @@
 #include "analysis/bound_objectives.h"
 #include "analysis/interval_branch_and_bound.h"
 #include "analysis/interval_matrix.h"
+#include "analysis/joint_space_bounds.h"
+#include "analysis/low_discrepancy.h"
 #include "models/catalog.h"
 #include "models/gravity.h"
 #include "models/local_frame_gravity_impl.h"
@@ -158,6 +160,28 @@ TEST(GravityRelaxation, IsExactOnTheCiceseArm) {
   EXPECT_LE(r.lower[0], b * (1 + 1e-12));
   EXPECT_GE(r.upper[0], b * (1 - 1e-12));
   EXPECT_LE(r.upper[0], b * (1 + 5e-4));
+}
+
+// A cap settles iiwa14's gravity search before its box centres reach the maximum; Ipopt from
+// the witness then raises the attained side, so it is at least the best of 20,000 Halton
+// points (without that step g_2's was 80.548 N·m, where such points reach 80.58). Whichever
+// way the search ends within the time limit, the attained side must beat the sample.
+TEST(GravityRelaxation, CappedGravityBoundsAreStillAttainedOnIiwa14) {
+  const RobotModel<double> robot = models::LoadRobot("iiwa14");
+  const models::JointBox box = models::DefaultJointBox(robot);
+  BoundsOptions options;
+  options.time_limit = 20.0;
+  options.threads = 2;
+  const JointSpaceBounds b = ComputeJointSpaceBounds(robot, box, options);
+  Eigen::VectorXd best = Eigen::VectorXd::Zero(robot.dof());
+  for (int index = 1; index <= 20000; ++index) {
+    const Eigen::VectorXd q = box.lower + HaltonPoint(index, robot.dof()).cwiseProduct(box.upper - box.lower);
+    best = best.cwiseMax(models::Gravity(robot, q).cwiseAbs());
+  }
+  for (int i = 1; i < 6; ++i) {
+    EXPECT_TRUE(b.gravity_abs_max[i].reached_gap) << "g_" << i + 1;
+    EXPECT_GE(b.gravity_abs_max[i].lower, best[i]) << "g_" << i + 1;
+  }
 }
 
 /// f(q) = 1 − q², max 1 at q = 0, enclosed as 1 − q·q (whose two factors widen independently,
