@@ -52,10 +52,10 @@ struct Family {
   /// that search cost (counted into this family's boxes and seconds).
   std::vector<double> known_upper;
   long relaxation_boxes{0};
+  double relaxation_seconds{0.0};
   /// This family's gap target as a share of the user's: the relaxation aims tighter, so that
   /// the direct searches it caps can still meet the user's target.
   double rel_gap_share{1.0};
-  double relaxation_seconds{0.0};
   std::vector<Eigen::VectorXd> ipopt_points;  ///< every Ipopt result (q then v)
   double ipopt_seconds{0.0};
   double search_seconds{0.0};  ///< both phases
@@ -197,8 +197,8 @@ Eigen::VectorXd ProgramPoint(const Family& family, const Eigen::VectorXd& witnes
 }
 
 /// Raises the attained side of a finished search to the local maxima Ipopt finds from its
-/// witnesses: one local solve per objective in `which`, from the witness, of the program (sign of |f|)
-/// largest there; a program with a unit vector the search does not carry starts from the
+/// witnesses: one local solve per objective in `which`, from the witness, of the program (sign
+/// of |f|) largest there; a program with a unit vector the search does not carry starts from the
 /// candidates' unit vector that is best at the witness. The sound side is unchanged.
 void Polish(const RobotModel<double>& robot, const Box& box, const std::vector<Eigen::VectorXd>& candidates,
             ExtremumSolver& solver, const std::vector<char>& which, Family* family) {
