@@ -382,7 +382,7 @@ class GravityRelaxationObjectives : public BoxObjectives {
       b.monotone = Eigen::VectorXi::Zero(n_);
       Interval s_mv = SquaredNorm(vc[p]);
       for (int k = 0; k < n_; ++k) {
-        const Interval ds = 2.0 * Dot(v, dv_[k][p]);  // ∂‖v‖²/∂q_k over the box
+        const Interval ds = 2.0 * models::StructuredDot(v, dv_[k][p]);  // ∂‖v‖²/∂q_k over the box
         s_mv += ds * d[k];
         b.monotone[k] = SignOf(ds);
         b.sensitivity[k] = (g * sqrt(SquaredNorm(dv_[k][p]))).upper();  // ≥ |∂(‖g⃗‖‖v‖)/∂q_k|
@@ -403,9 +403,6 @@ class GravityRelaxationObjectives : public BoxObjectives {
  private:
   static Interval SquaredNorm(const Vector3<Interval>& v) {
     return square(v[0]) + square(v[1]) + square(v[2]);
-  }
-  static Interval Dot(const Vector3<Interval>& a, const Vector3<Interval>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   }
   Interval GravityNorm() const { return sqrt(SquaredNorm(robot_I_.gravity)); }
 
