@@ -13,6 +13,7 @@
 #include "analysis/interval_branch_and_bound.h"
 #include "analysis/ipopt_extremum.h"
 #include "analysis/low_discrepancy.h"
+#include "analysis/rotational_energy_floor.h"
 #include "models/input_error.h"
 
 namespace robocert::analysis {
@@ -287,7 +288,8 @@ std::vector<char> SettledOnTheCap(const Family& family, double rel_gap) {
   std::vector<char> out(family.programs.size(), 0);
   for (size_t k = 0; k < out.size() && k < family.known_upper.size(); ++k) {
     const double lower = family.result.lower[k];
-    out[k] = std::isfinite(family.known_upper[k]) && std::isfinite(lower) &&
+    out[k] = std::isfinite(family.known_upper[k]) && family.result.reached_gap[k] &&
+             family.result.upper[k] >= family.known_upper[k] && std::isfinite(lower) &&
              family.known_upper[k] - lower > 0.5 * rel_gap * std::abs(lower);
   }
   return out;
@@ -446,6 +448,12 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     families[2].programs.push_back({{ProgramKind::kInertia, i, j, 1.0}, {ProgramKind::kInertia, i, j, -1.0}});
   families[2].programs.push_back({{ProgramKind::kEigenMax}});
   families[2].programs.push_back({{ProgramKind::kEigenMin}});
+  // The search maximises −λ_min: the rotational-energy floor caps it at −floor.
+  const double eigen_floor = RotationalEnergyFloor(robot);
+  if (eigen_floor > 0.0) {
+    families[2].known_upper.assign(families[2].programs.size(), std::numeric_limits<double>::infinity());
+    families[2].known_upper.back() = -eigen_floor;
+  }
   families[3].name = "coriolis";
   families[3].objectives = MakeCoriolisObjectives(robot);
   families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
@@ -585,7 +593,10 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
         "sum of per-entry maxima Σ_j max_q |M_ij(q)| (Meza eqs. (11), (12): a sum of maxima, not the maximum of a sum)"));
   const std::string eig = " + interval branch-and-bound on M(q) (local link frames) in mean-value form, eigenvalue bound λ(M_c) ∓ ρ(M_r) ≤ ‖M_r‖∞ (Rohn/Weyl) with λ(M_c) verified by interval LDLᵀ" + Collapsed(m.result);
   out.inertia_eigen_max = FromSearch(m, static_cast<int>(pairs.size()), ipopt_unit + " of vᵀMv over (q, unit v)" + eig, false);
-  out.inertia_eigen_min = FromSearch(m, static_cast<int>(pairs.size()) + 1, ipopt_unit + " of −vᵀMv over (q, unit v)" + eig, true);
+  out.inertia_eigen_min = FromSearch(m, static_cast<int>(pairs.size()) + 1, ipopt_unit + " of −vᵀMv over (q, unit v)" + eig +
+      (eigen_floor > 0.0 ? "; lower side at least the rotational-energy floor ‖a‖²_min / λ_max(D Λ⁻¹ Dᵀ) = " + Number(eigen_floor) +
+                               " for every q (2T ≥ Σ_k μ_k |ω_k|², μ_k the least principal inertia of link k, ω_k − ω_{k−1} = a_k q̇_k)"
+                         : ""), true);
 
   const Family& c = families[3];
   out.coriolis_constant = FromSearch(c, 0, ipopt_unit + " of ‖(xᵀΓ[k]x)_k‖² over (q, unit x) + interval branch-and-bound over (q, θ), x(θ) the unit vector in hyperspherical angles over half the sphere, of ‖(x(θ)ᵀΓ[k](q)x(θ))_k‖ (= k_c: the norm of the symmetric bilinear map (x, y) ↦ C(q, x)y is attained at x = y), y and ‖y‖² in mean-value form with Γ and ∂Γ/∂q from interval Jets, capped by sqrt(Σ_k ‖Γ[k]‖₂²) (Cauchy–Schwarz)" + Collapsed(c.result), false);
