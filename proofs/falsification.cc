@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include <boost/math/special_functions/erf.hpp>
 #include <tbb/parallel_for.h>
 
 #include "analysis/low_discrepancy.h"
@@ -30,13 +31,18 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   return o;
 }
 
-// A point of the unit ball in `dims` dimensions from Halton points: the first that falls in
-// the ball, starting at *index (advanced past it).
+// A point of the unit ball in `dims` dimensions from the Halton point u ∈ (0, 1)^(dims+1) at
+// *index (advanced past it): the direction from the normal quantiles of u_1…u_dims (a Gaussian
+// vector's direction is uniform on the sphere), the radius u_{dims+1}^(1/dims) (uniform in
+// volume). Rejection from the cube would need 1/vol(ball)·2^dims ≈ 1.5e8 points a sample in the
+// 21 dimensions of a seven-joint PID's state.
 Eigen::VectorXd BallPoint(int* index, int dims) {
-  for (;;) {
-    const Eigen::VectorXd u = 2.0 * analysis::HaltonPoint((*index)++, dims).array() - 1.0;
-    if (u.squaredNorm() < 1.0) return u;
-  }
+  const Eigen::VectorXd u = analysis::HaltonPoint((*index)++, dims + 1);  // in (0, 1): index ≥ 1
+  Eigen::VectorXd g(dims);
+  for (int i = 0; i < dims; ++i) g[i] = std::sqrt(2.0) * boost::math::erf_inv(2.0 * u[i] - 1.0);
+  const double norm = g.norm();
+  if (!(norm > 0.0)) return Eigen::VectorXd::Zero(dims);
+  return g * (std::pow(u[dims], 1.0 / dims) / norm);
 }
 
 double Seconds(std::chrono::steady_clock::time_point start) {

@@ -16,7 +16,8 @@ foreach(source ${test_sources})
     ROBOCERT_CLI="$<TARGET_FILE:robocert>")
   # The bounds cache of every test lives in the build tree, never in the user's home.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
+                       TIMEOUT 600)  # a hang fails its test instead of stalling the whole run
 endforeach()
 
 # Extra per-test needs (the KDL oracle, CLI checks) live next to the tests that need them.

@@ -172,13 +172,23 @@ TEST(CertifyCommand, BadCertifyKeyExitsTwoNamingTheKey) {
   EXPECT_THAT(result.err, HasSubstr("certify.samples"));
 }
 
-TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitIsInconclusiveNotACrash) {
+// Bounds that had 0.2 s on seven joints. Since the rotational-energy floor gives λ_min a
+// positive sound side, iiwa14's PID gets a region, and falsification samples starts in its
+// 21-dimensional state (which hung until BallPoint stopped rejection-sampling the ball from the
+// cube: about 1.5e8 Halton points a start). Looser bounds on a slower machine may leave the
+// verdict inconclusive: never a crash, a hang or a failure.
+TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitEndsCertifiedOrInconclusive) {
   int code = -1;
   std::string out;
   const nlohmann::json r = Certify("tests/data/certify/iiwa-time-limit.yaml", &code, &out);
-  EXPECT_TRUE(code == 3 || code == 1) << out;
+  EXPECT_TRUE(code == 0 || code == 3) << out;
   ASSERT_FALSE(r.is_null()) << out;
-  EXPECT_NE(r["verdict"], "certified");
+  EXPECT_TRUE(r["verdict"] == "certified" || r["verdict"] == "inconclusive") << r["verdict"];
+  if (r["verdict"] == "certified") {
+    EXPECT_GT(r["region_of_attraction"]["level"].get<double>(), 0.0);
+    EXPECT_EQ(r["falsification"]["converged"], r["falsification"]["samples"]);
+    EXPECT_GT(r["bounds"]["inertia_eigen_min"]["lower"].get<double>(), 0.0);
+  }
 }
 
 TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {

@@ -1,4 +1,5 @@
-# A 7-DOF PID whose bounds get 0.2 s: loose enclosures must give inconclusive, not a crash.
+# A 7-DOF PID whose bounds get 0.2 s: certified (λ_min has the rotational-energy floor) or, with
+# looser bounds on a slower machine, inconclusive; never a crash or a hang.
 robot: iiwa14
 units: rad
 controller:
