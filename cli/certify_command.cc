@@ -73,6 +73,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   struct Options {
     std::string config, json, junit, report, gnuplot, report_start{"auto"};
     std::optional<double> rel_gap, time_limit;
+    int threads{1};
     bool no_cache{false};
     int report_grid{reports::ReportOptions{}.basin_grid};
     double report_range_deg{reports::ReportOptions{}.basin_range * kDeg};
@@ -86,6 +87,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   command->add_option("--junit", options->junit, "write one JUnit testcase per obligation here");
   command->add_option("--rel-gap", options->rel_gap, "target relative gap of the bounds (overrides certify.rel_gap)");
   command->add_option("--time-limit", options->time_limit, "time budget of the bounds [s] (overrides certify.time_limit)");
+  command->add_option("--threads", options->threads, "bounds: run the four searches concurrently when > 1")
+      ->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "compute the bounds even when a cached result exists");
   command->add_option("--report", options->report,
                       "write report.html, report.md, record.json and the plots (SVG) here");
@@ -128,6 +131,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     analysis::BoundsOptions bounds_options;
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
     bounds_options.time_limit = options->time_limit.value_or(config.certify.time_limit);
+    bounds_options.threads = options->threads;
     if (const std::string m = analysis::Validate(bounds_options); !m.empty())
       throw InputError("command line", m.substr(0, m.find(' ')), m);
     std::optional<analysis::JointSpaceBounds> bounds;

@@ -22,10 +22,11 @@ using testing::RunCli;
 const std::filesystem::path kTemp =
     std::filesystem::temp_directory_path() / ("robocert_certify_" + std::to_string(::getpid()));
 
-nlohmann::json Certify(const std::string& config, int* exit_code, std::string* out = nullptr) {
+nlohmann::json Certify(const std::string& config, int* exit_code, std::string* out = nullptr,
+                       const std::string& options = "") {
   std::filesystem::create_directories(kTemp);
   const auto json = kTemp / "record.json";
-  const auto result = RunCli("certify '" + config + "' --json '" + json.string() + "'");
+  const auto result = RunCli("certify '" + config + "' --json '" + json.string() + "' " + options);
   *exit_code = result.exit_code;
   if (out) *out = result.out + result.err;
   if (!std::filesystem::exists(json)) return nullptr;
@@ -180,7 +181,7 @@ TEST(CertifyCommand, BadCertifyKeyExitsTwoNamingTheKey) {
 TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitEndsCertifiedOrInconclusive) {
   int code = -1;
   std::string out;
-  const nlohmann::json r = Certify("tests/data/certify/iiwa-time-limit.yaml", &code, &out);
+  const nlohmann::json r = Certify("tests/data/certify/iiwa-time-limit.yaml", &code, &out, "--threads 2");
   EXPECT_TRUE(code == 0 || code == 3) << out;
   ASSERT_FALSE(r.is_null()) << out;
   EXPECT_TRUE(r["verdict"] == "certified" || r["verdict"] == "inconclusive") << r["verdict"];
@@ -189,6 +190,12 @@ TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitEndsCertifiedOrInconclus
     EXPECT_EQ(r["falsification"]["converged"], r["falsification"]["samples"]);
     EXPECT_GT(r["bounds"]["inertia_eigen_min"]["lower"].get<double>(), 0.0);
   }
+}
+
+TEST(CertifyCommand, ZeroThreadsExitsTwoNamingTheField) {
+  const auto result = RunCli("certify examples/meza-fuzzy-pid.yaml --threads 0");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err, HasSubstr("bounds.threads"));
 }
 
 TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {
