@@ -52,31 +52,14 @@ std::function<Eigen::VectorXd(const Eigen::VectorXd&)> MezaStartState(int state_
   };
 }
 
-// Upper bound of max_k |τ_k| − τ_max,k over Ω_c, per joint: on the component of {V ≤ c} that
-// holds the origin W ≤ V ≤ c, so every coordinate of x is at most ρ = √(2c/λ) in magnitude
-// (λ = λ_min of W's matrix); with ∫q̃ = (ω + s − q̃)/α,
-//   |τ_k| ≤ (k_pu + k_vu) ρ + k_iu (2ρ + |s_k|)/α + |1 − gravity_scale| max_q |g_k(q)|,
-// the last term the controller's own compensation ĝ = (1 − gravity_scale) g. s is a double
-// evaluation of α g_r(q_d)/k_iu: a relative 1e-12 and an absolute 1e-9 N·m cover its rounding.
-// Returns the first joint whose bound is not below its limit, or −1.
+// The first joint whose MezaTorqueBound is not below its limit (and that bound), or −1.
 int MezaSaturatingJoint(const MezaLaw& law, const MezaRegion& region, const Eigen::VectorXd& s,
                         const analysis::JointSpaceBounds& bounds,
                         const models::RobotModel<double>& robot, double* torque_bound) {
-  UpwardRounding upward;
-  const double rho = SqrtUp(Up(Interval(2.0) * Interval(region.level) /
-                               Interval(region.lower_form_lambda_min)));
-  for (int k = 0; k < static_cast<int>(law.gains.size()); ++k) {
-    const MezaJointGains& g = law.gains[k];
-    const Interval r(rho);
-    Interval tau = (Interval(g.kp.upper) + Interval(g.kv.upper)) * r +
-                   Interval(g.ki.upper) * (Interval(2.0) * r + Interval(std::abs(s[k]))) /
-                       Interval(law.alpha) * Interval(1.0 + 1e-12) +
-                   Interval(1e-9);
-    if (law.gravity_scale != 1.0)
-      tau = tau + Interval(std::abs(1.0 - law.gravity_scale)) *
-                      Interval(bounds.gravity_abs_max[k].upper);
-    *torque_bound = Up(tau);
-    if (!(Up(tau) < robot.joints[k].effort_limit)) return k;
+  const Eigen::VectorXd tau = MezaTorqueBound(law, region, s, bounds);
+  for (int k = 0; k < tau.size(); ++k) {
+    *torque_bound = tau[k];
+    if (!(tau[k] < robot.joints[k].effort_limit)) return k;
   }
   return -1;
 }
@@ -351,6 +334,43 @@ CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
 
 std::string ToString(SliceStart start) {
   return start == SliceStart::kOmegaZero ? "omega-zero" : "controller";
+}
+
+Eigen::VectorXd MezaTorqueBound(const MezaLaw& law, const MezaRegion& region, const Eigen::VectorXd& s,
+                                const analysis::JointSpaceBounds& bounds) {
+  UpwardRounding upward;
+  const int n = static_cast<int>(law.gains.size());
+  const Interval a(law.alpha), two_c = Interval(2.0) * Interval(region.level);
+  const Interval off = -(a * Interval(bounds.inertia_eigen_min.lower));  // −αμ
+  Eigen::VectorXd out(n);
+  for (int k = 0; k < n; ++k) {
+    const MezaJointGains& g = law.gains[k];
+    const Interval A(region.lower_form(k, k)), C(region.lower_form(n + k, n + k));
+    const Interval kappa(region.lower_form(2 * n + k, 2 * n + k));
+    const Interval det = A * C - square(off);
+    const Interval ki_over_alpha = Interval(g.ki.upper) / a;
+    if (!(det.lower() > 0.0) || !(kappa.lower() > 0.0)) {  // not a region's form: no bound
+      out[k] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double linear = 0.0;
+    for (const double s2 : {1.0, -1.0}) {
+      for (const double s3 : {1.0, -1.0}) {
+        // v = k_pu e_q̃ + σ₂ k_vu e_q̇ + σ₃ (k_iu/α)(e_ω − e_q̃), and vᵀW_k⁻¹v in closed form.
+        const Interval vq = Interval(g.kp.upper) - Interval(s3) * ki_over_alpha;
+        const Interval vv = Interval(s2) * Interval(g.kv.upper), vw = Interval(s3) * ki_over_alpha;
+        const Interval quad = (C * square(vq) - Interval(2.0) * off * vq * vv + A * square(vv)) / det +
+                              square(vw) / kappa;
+        linear = std::max(linear, SqrtUp(Up(two_c * quad)));
+      }
+    }
+    Interval tau = Interval(linear) + ki_over_alpha * Interval(std::abs(s[k])) * Interval(1.0 + 1e-12) +
+                   Interval(1e-9);
+    if (law.gravity_scale != 1.0)
+      tau = tau + Interval(std::abs(1.0 - law.gravity_scale)) * Interval(bounds.gravity_abs_max[k].upper);
+    out[k] = Up(tau);
+  }
+  return out;
 }
 
 CertifiedSlice MakeCertifiedSlice(const Certificate& certificate, const analysis::Config& config,

@@ -6,9 +6,12 @@
 #include "proofs/certified_slice.h"
 
 #include <cmath>
+#include <random>
 #include <numbers>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -214,6 +217,79 @@ TEST(CertifiedSlice, MezaZeroIntegralStartsAreNotCertifiedForTheExample) {
   EXPECT_THAT(slice.reason, HasSubstr("omega-zero"));
   EXPECT_FALSE(slice.inside(0.0, 0.0));
   EXPECT_FALSE(c.certificate.region->steps[0].zero_integral_start_covered);
+}
+
+// The torque bound over Ω_c against its own definition: the torque expression k_pu|q̃_k| +
+// k_vu|q̇_k| + (k_iu/α)(|ω_k − q̃_k| + |s_k|) (+ ĝ) never exceeds it on 20,000 random points of
+// the boundary of {½ xᵀWx ≤ c}, where its maxima lie; it is attained (to 1e-9) at the maximiser
+// x = √(2c) W⁻¹v / √(vᵀW⁻¹v) of the best sign pattern; and it is below the single-radius form
+// (k_pu + k_vu)ρ + k_iu(2ρ + |s_k|)/α, ρ = √(2c/λ_min(W)), it replaced.
+void ExpectTorqueBoundIsTheEllipsoidsMaximum(const Certified& c) {
+  const MezaLaw& law = *c.certificate.theorem.meza_law;
+  const MezaRegion& region = *c.certificate.region;
+  const Eigen::VectorXd s = region.steps[0].omega_shift;
+  const Eigen::VectorXd bound = MezaTorqueBound(law, region, s, c.bounds);
+  const int n = static_cast<int>(law.gains.size());
+  const Eigen::MatrixXd& W = region.lower_form;
+  const double c2 = 2.0 * region.level;
+  auto torque = [&](const Eigen::VectorXd& x, int k) {
+    const MezaJointGains& g = law.gains[k];
+    double t = g.kp.upper * std::abs(x[k]) + g.kv.upper * std::abs(x[n + k]) +
+               g.ki.upper / law.alpha * (std::abs(x[2 * n + k] - x[k]) + std::abs(s[k]));
+    if (law.gravity_scale != 1.0) t += std::abs(1.0 - law.gravity_scale) * c.bounds.gravity_abs_max[k].upper;
+    return t;
+  };
+  const Eigen::LLT<Eigen::MatrixXd> llt(W);
+  ASSERT_EQ(llt.info(), Eigen::Success);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd worst = Eigen::VectorXd::Zero(n);
+  for (int sample = 0; sample < 20000; ++sample) {
+    Eigen::VectorXd u(3 * n);
+    for (int m = 0; m < 3 * n; ++m) u[m] = normal(rng);
+    const Eigen::VectorXd x = llt.matrixU().solve(u.normalized()) * std::sqrt(c2);  // xᵀWx = 2c
+    for (int k = 0; k < n; ++k) worst[k] = std::max(worst[k], torque(x, k));
+  }
+  const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(W).eigenvalues()[0];
+  const double rho = std::sqrt(c2 / lambda);
+  for (int k = 0; k < n; ++k) {
+    SCOPED_TRACE("joint " + std::to_string(k + 1));
+    EXPECT_LE(worst[k], bound[k]);
+    double attained = 0.0;
+    for (const double s2 : {1.0, -1.0}) {
+      for (const double s3 : {1.0, -1.0}) {
+        const MezaJointGains& g = law.gains[k];
+        Eigen::VectorXd v = Eigen::VectorXd::Zero(3 * n);
+        v[k] = g.kp.upper - s3 * g.ki.upper / law.alpha;
+        v[n + k] = s2 * g.kv.upper;
+        v[2 * n + k] = s3 * g.ki.upper / law.alpha;
+        const Eigen::VectorXd y = llt.solve(v);
+        attained = std::max(attained, torque(y * std::sqrt(c2 / v.dot(y)), k));
+      }
+    }
+    EXPECT_LE(attained, bound[k]);
+    EXPECT_GT(attained, bound[k] * (1.0 - 1e-9) - 1e-9);
+    const MezaJointGains& g = law.gains[k];
+    EXPECT_LT(bound[k], (g.kp.upper + g.kv.upper) * rho + g.ki.upper * (2 * rho + std::abs(s[k])) / law.alpha);
+  }
+}
+
+TEST(CertifiedSlice, MezaTorqueBoundIsTheLargestTorqueOverTheEllipsoid) {
+  const Certified c = CertifyExample("examples/meza-fuzzy-pid.yaml");
+  ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
+  ExpectTorqueBoundIsTheEllipsoidsMaximum(c);
+}
+
+// iiwa14's PID (tests/data/certify/iiwa-time-limit.yaml): the bound is 219 N·m on joint 1, where
+// the single radius gave 4596 against a limit of 320, so the saturated slice is no longer empty.
+TEST(CertifiedSlice, SevenJointPidTorqueBoundIsTheEllipsoidsMaximumAndItsSliceSurvivesSaturation) {
+  const Certified c = CertifyExample("tests/data/certify/iiwa-time-limit.yaml");
+  if (c.certificate.verdict != Verdict::kCertified)
+    GTEST_SKIP() << "bounds within 0.2 s too loose on this machine: " << c.certificate.reason;
+  ExpectTorqueBoundIsTheEllipsoidsMaximum(c);
+  const CertifiedSlice slice = SliceOf(c, SliceStart::kOmegaZero, true);
+  EXPECT_FALSE(slice.empty) << slice.reason;
+  EXPECT_THAT(slice.reason, HasSubstr("saturation never engages"));
 }
 
 TEST(CertifiedSlice, ARejectedCertificateCertifiesNothing) {
