@@ -6,27 +6,36 @@
 
 namespace robocert::models {
 
+/// k when `axis` is exactly ±e_k (exact zeros and a ±1), else −1: rotations about such an axis
+/// are written with exact zeros and ones, so interval evaluation does not widen them.
+template <typename T>
+int CoordinateAxis(const Vector3<T>& axis) {
+  for (int k = 0; k < 3; ++k) {
+    if (IsExactly(axis[(k + 1) % 3], 0.0) && IsExactly(axis[(k + 2) % 3], 0.0) &&
+        (IsExactly(axis[k], 1.0) || IsExactly(axis[k], -1.0)))
+      return k;
+  }
+  return -1;
+}
+
 template <typename T>
 Matrix3<T> AxisRotation(const Vector3<T>& axis, const T& q) {
   T s, c;
   SinCos(q, &s, &c);
   const T zero(0.0);
   const T one(1.0);
-  for (int k = 0; k < 3; ++k) {
+  if (const int k = CoordinateAxis(axis); k >= 0) {
     const int a = (k + 1) % 3;
     const int b = (k + 2) % 3;
-    if (IsExactly(axis[a], 0.0) && IsExactly(axis[b], 0.0) &&
-        (IsExactly(axis[k], 1.0) || IsExactly(axis[k], -1.0))) {
-      const T sk = IsExactly(axis[k], 1.0) ? s : T(-s);
-      Matrix3<T> R;
-      R.setConstant(zero);
-      R(k, k) = one;
-      R(a, a) = c;
-      R(b, b) = c;
-      R(a, b) = -sk;
-      R(b, a) = sk;
-      return R;
-    }
+    const T sk = IsExactly(axis[k], 1.0) ? s : T(-s);
+    Matrix3<T> R;
+    R.setConstant(zero);
+    R(k, k) = one;
+    R(a, a) = c;
+    R(b, b) = c;
+    R(a, b) = -sk;
+    R(b, a) = sk;
+    return R;
   }
   Matrix3<T> K;
   K << zero, -axis.z(), axis.y(), axis.z(), zero, -axis.x(), -axis.y(), axis.x(), zero;

@@ -30,15 +30,7 @@ struct BodyInertia {
 /// Other axes, and prismatic joints (R = R_PJ), take the plain product.
 template <typename T>
 Matrix3<T> Rotated(const Matrix3<T>& A, const Matrix3<T>& R, const Joint<T>& joint, const T& q) {
-  int k = -1;
-  if (joint.type == JointType::kRevolute) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-      if (IsExactly(joint.axis[a], 0.0) && IsExactly(joint.axis[b], 0.0) &&
-          (IsExactly(joint.axis[axis], 1.0) || IsExactly(joint.axis[axis], -1.0)))
-        k = axis;
-    }
-  }
+  const int k = joint.type == JointType::kRevolute ? CoordinateAxis(joint.axis) : -1;
   if (k < 0) return StructuredProduct(StructuredProduct(R, A), Matrix3<T>(R.transpose()));
   const int a = (k + 1) % 3, b = (k + 2) % 3;
   const T theta = IsExactly(joint.axis[k], 1.0) ? q : T(-q);
