@@ -28,12 +28,11 @@ struct CertifyOptions {
   /// the horizon (the PD steady-state bound always uses the horizon).
   double horizon{20.0};
   double first_horizon{2.0};  ///< falsification: the first simulated stretch [s]
-  /// Falsification: a start converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ at the end T of
-  /// a stretch (PD family: x = (q̃, q̇)), with V non-increasing on [0, T]. 0.5 because the
-  /// slowest mode of the Meza example, the integral's, decays with τ ≈ 20 s: a start that lies
-  /// along it reaches e⁻¹ ≈ 0.37 within the 20 s horizon, so 0.5 passes a correct loop (the
-  /// worst of the 256 starts ends at 0.29) and fails one that does not decay at that rate. A
-  /// shorter horizon needs a larger ratio.
+  /// Falsification: a start converged when V(T) ≤ convergence_ratio · V(0) at the end T of a
+  /// stretch, with V non-increasing on [0, T]. V, not ‖x‖: x = (q̃, q̇, ω) mixes units. On the
+  /// Meza example every start gets there within 8 s, and after the whole 20 s horizon the
+  /// slowest is at 0.079, so 0.5 passes a correct loop with a wide margin and fails one whose
+  /// V does not fall. A shorter horizon needs a larger ratio.
   double convergence_ratio{0.5};
   double initial_error{1.5707963267948966};  ///< PD family: initial errors in [−b, b] [rad]
   double rel_gap{1e-3};       ///< bounds: target relative gap

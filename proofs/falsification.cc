@@ -49,49 +49,71 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// One simulated start: its counterexample if it breaks the certificate, else how far V fell.
+struct RunOutcome {
+  std::optional<Counterexample> counterexample;
+  double decay{0.0};    ///< V(T)/V(0) at the end T of the last simulated stretch
+  double horizon{0.0};  ///< T [s]
+};
+
 // run(k) for k = 0..count−1 on TBB's threads, stored by index.
 template <typename Run>
-std::vector<std::optional<Counterexample>> InParallel(int count, const Run& run) {
-  std::vector<std::optional<Counterexample>> outcomes(std::max(0, count));
+std::vector<RunOutcome> InParallel(int count, const Run& run) {
+  std::vector<RunOutcome> outcomes(std::max(0, count));
   tbb::parallel_for(0, std::max(0, count), [&](int k) { outcomes[k] = run(k); });
   return outcomes;
 }
 
+// The end of a run whose V never rose: converged when V(T) ≤ convergence_ratio · V(0). V, not
+// ‖x‖: x mixes rad, rad/s and rad·s, while V is the quantity the theorem says decreases.
+RunOutcome Judged(double v0, double v_end, double horizon, int step, const Eigen::VectorXd& x0,
+                  const FalsificationOptions& options) {
+  const double decay = v_end / std::max(v0, 1e-300);
+  if (!(decay <= options.convergence_ratio)) {
+    return {Counterexample{"not converged", step, x0, decay,
+                           "V(T)/V(0) = " + std::to_string(decay) + " after T = " +
+                               std::to_string(horizon) + " s"},
+            decay, horizon};
+  }
+  return {std::nullopt, decay, horizon};
+}
+
 // attempt(h) for h = first_horizon, 4·first_horizon, … up to horizon, until a run does not end
 // "not converged": a start that converges early is not simulated for the whole horizon (on the
-// Meza example 90 % of the starts reach the ratio within 0.3 s; the slowest, dominated by the
-// integral mode, need about 10 s). V is checked on every simulated stretch.
+// Meza example most starts reach the ratio within first_horizon; the slowest, along the
+// integral mode, need 8 s). V is checked on every simulated stretch.
 template <typename Attempt>
-std::optional<Counterexample> WithGrowingHorizon(const FalsificationOptions& options,
-                                                 const Attempt& attempt) {
+RunOutcome WithGrowingHorizon(const FalsificationOptions& options, const Attempt& attempt) {
   double horizon = std::min(options.first_horizon, options.horizon);
   for (;;) {
-    std::optional<Counterexample> c = attempt(horizon);
-    if (!c || c->kind != "not converged" || horizon >= options.horizon) return c;
+    RunOutcome outcome = attempt(horizon);
+    const auto& c = outcome.counterexample;
+    if (!c || c->kind != "not converged" || horizon >= options.horizon) return outcome;
     horizon = std::min(4.0 * horizon, options.horizon);
   }
 }
 
-// The counts a sequential loop stopping at the first counterexample would give.
-void TallyInOrder(const std::vector<std::optional<Counterexample>>& outcomes,
-                  FalsificationResult* result) {
-  for (const auto& outcome : outcomes) {
+// The counts a sequential loop stopping at the first counterexample would give, and the
+// slowest decay among the starts before it.
+void TallyInOrder(const std::vector<RunOutcome>& outcomes, FalsificationResult* result) {
+  for (const RunOutcome& outcome : outcomes) {
     ++result->samples;
-    if (outcome) {
-      result->counterexample = outcome;
+    if (outcome.counterexample) {
+      result->counterexample = outcome.counterexample;
       return;
     }
     ++result->converged;
+    result->slowest_decay = std::fmax(result->slowest_decay, outcome.decay);  // NaN: no V
+    result->longest_horizon = std::max(result->longest_horizon, outcome.horizon);
   }
 }
 
 // Simulates one Meza start x0 = (q̃, q̇, ω) about q_d and checks convergence and V.
-std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
-                                      const controllers::Controller& controller,
-                                      const models::RobotModel<double>& robot,
-                                      const Eigen::VectorXd& q_d, const Eigen::VectorXd& x0,
-                                      int step, double horizon,
-                                      const FalsificationOptions& options) {
+RunOutcome RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
+                   const controllers::Controller& controller,
+                   const models::RobotModel<double>& robot, const Eigen::VectorXd& q_d,
+                   const Eigen::VectorXd& x0, int step, double horizon,
+                   const FalsificationOptions& options) {
   const int n = robot.dof();
   const double alpha = law.alpha;
   const Eigen::VectorXd q_tilde0 = x0.head(n), omega0 = x0.tail(n);
@@ -118,7 +140,7 @@ std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& 
   const int stride = std::max(1, samples / 400);
   Eigen::VectorXd running = Eigen::VectorXd::Zero(n);
   const double v0 = loop.V(x0);
-  double v_previous = v0;
+  double v_previous = v0, v = v0;
   Eigen::VectorXd x(3 * n);
   Eigen::VectorXd q_tilde_previous = q_tilde0, q_tilde(n);
   for (int k = 0; k < samples; ++k) {
@@ -131,21 +153,16 @@ std::optional<Counterexample> RunMeza(const MezaLaw& law, const MezaClosedLoop& 
     q_tilde_previous = q_tilde;
     if (k % stride != 0 && k != samples - 1) continue;
     x << q_tilde, trace.qd.col(k), omega0 + alpha * running + q_tilde - q_tilde0;
-    const double v = loop.V(x);
+    v = loop.V(x);
     if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12)) {
-      return Counterexample{"V increased", step, x0, v - v_previous,
-                            "V rose from " + std::to_string(v_previous) + " to " +
-                                std::to_string(v) + " at t = " + std::to_string(trace.t[k]) + " s"};
+      return {Counterexample{"V increased", step, x0, v - v_previous,
+                             "V rose from " + std::to_string(v_previous) + " to " +
+                                 std::to_string(v) + " at t = " + std::to_string(trace.t[k]) +
+                                 " s"}};
     }
     v_previous = std::min(v_previous, v);
   }
-  const double ratio = x.norm() / std::max(x0.norm(), 1e-300);
-  if (!(ratio <= options.convergence_ratio)) {
-    return Counterexample{"not converged", step, x0, ratio,
-                          "‖x(T)‖/‖x(0)‖ = " + std::to_string(ratio) + " after " +
-                              std::to_string(horizon) + " s"};
-  }
-  return std::nullopt;
+  return Judged(v0, v, horizon, step, x0, options);
 }
 
 // V̇ / (‖q̃‖² + ‖q̇‖²): the theorem says ≤ 0 on D ∩ N; 0 on the set q̃ = q̇ = 0.
@@ -176,8 +193,8 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
   result.ran = true;
   result.method = "Halton starts in Ω_c (points of the ellipsoid {W ≤ c} ⊇ Ω_c pulled along their "
                   "ray into {V ≤ c}), simulated without saturation for first_horizon, then 4× "
-                  "longer up to the horizon until ‖x‖ ≤ ratio·‖x(0)‖, V non-increasing all "
-                  "along; V̇ on a Halton sample of D ∩ N refined by a pattern search";
+                  "longer up to the horizon until V ≤ ratio·V(0), V non-increasing all along; "
+                  " V̇ on a Halton sample of D ∩ N refined by a pattern search";
   const int n = robot.dof();
   const auto controller = controllers::MakeController(spec, robot);
   // x = L⁻ᵀ u √(2c) maps the unit ball onto {W ≤ c}, W = ½ xᵀ P x, P = L Lᵀ.
@@ -204,7 +221,7 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
     }
     starts[k] = std::move(x0);
   }
-  const std::vector<std::optional<Counterexample>> outcomes =
+  const std::vector<RunOutcome> outcomes =
       InParallel(options.samples, [&](int k) {
         const int step = k % steps;
         return WithGrowingHorizon(options, [&](double horizon) {
@@ -289,7 +306,8 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
   const bool lyapunov = law.gravity_compensation && law.exact_gravity;
   result.method = std::string("Halton initial errors in [−b, b]ⁿ from rest, simulated without "
                               "saturation; ") +
-                  (lyapunov ? "V = ½q̇ᵀMq̇ + U(K_p, q̃) must not increase"
+                  (lyapunov ? "V = ½q̇ᵀMq̇ + U(K_p, q̃) must not increase and must fall to "
+                              "ratio·V(0)"
                             : "the final error must lie within the steady-state bound");
   const int n = robot.dof();
   const auto controller = controllers::MakeController(spec, robot);
@@ -307,7 +325,7 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
   };
   const int steps = static_cast<int>(setpoints.size());
   // No integral to reconstruct: 400 trace samples are enough for the V and end checks.
-  const auto attempt = [&](int k, double horizon) -> std::optional<Counterexample> {
+  const auto attempt = [&](int k, double horizon) -> RunOutcome {
     const int step = k % steps;
     const Eigen::VectorXd& q_d = setpoints[step];
     const Eigen::VectorXd e0 =
@@ -321,30 +339,28 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     const Eigen::VectorXd e_end = q_d - trace.q.col(last);
     if (lyapunov) {
       const double v0 = potential(e0);
-      double v_previous = v0;
+      double v_previous = v0, v = v0;
       for (int j = 0; j <= last; ++j) {
         const Eigen::VectorXd q = trace.q.col(j), qd = trace.qd.col(j);
-        const double v = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + potential(q_d - q);
+        v = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + potential(q_d - q);
         if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12))
-          return Counterexample{"V increased", step, x0, v - v_previous,
-                                "V rose at t = " + std::to_string(trace.t[j]) + " s"};
+          return {Counterexample{"V increased", step, x0, v - v_previous,
+                                 "V rose at t = " + std::to_string(trace.t[j]) + " s"}};
         v_previous = std::min(v, v_previous);
       }
-      Eigen::VectorXd x_end(2 * n);
-      x_end << e_end, trace.qd.col(last);
-      const double ratio = x_end.norm() / std::max(x0.norm(), 1e-300);
-      if (!(ratio <= options.convergence_ratio))
-        return Counterexample{"not converged", step, x0, ratio,
-                              "‖(q̃, q̇)(T)‖/‖q̃(0)‖ = " + std::to_string(ratio)};
-    } else if (theorem.pd && theorem.pd->steady_state_error_bound) {
+      return Judged(v0, v, horizon, step, x0, options);
+    }
+    const double no_decay = std::numeric_limits<double>::quiet_NaN();  // no V to follow
+    if (theorem.pd && theorem.pd->steady_state_error_bound) {
       const Eigen::VectorXd& bound = *theorem.pd->steady_state_error_bound;
       for (int i = 0; i < n; ++i) {
         if (std::abs(e_end[i]) > bound[i] * (1.0 + 1e-6) + 1e-9)
-          return Counterexample{"error above the bound", step, x0, std::abs(e_end[i]),
-                                "the final error exceeds the steady-state bound"};
+          return {Counterexample{"error above the bound", step, x0, std::abs(e_end[i]),
+                                 "the final error exceeds the steady-state bound"},
+                  no_decay, horizon};
       }
     }
-    return std::nullopt;
+    return {std::nullopt, no_decay, horizon};
   };
   // The steady-state bound is a statement about t → ∞: its runs use the whole horizon.
   const auto run = [&](int k) {

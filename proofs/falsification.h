@@ -9,6 +9,7 @@
 /// from the best points (not Ipopt: V̇ is evaluated by differences of V along the field, and a
 /// derivative-free search is robust to the tuners' kinks).
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,8 +31,8 @@ struct FalsificationOptions {
   /// `horizon` (not for the PD steady-state bound, which always uses `horizon`).
   double horizon{20.0};
   double first_horizon{2.0};  ///< [s], see `horizon`
-  /// A run converged when ‖x(T)‖ ≤ convergence_ratio · ‖x(0)‖ at the end T of a simulated
-  /// stretch (PD family: in (q̃, q̇)) with V non-increasing on [0, T]; see CertifyOptions.
+  /// A run converged when V(T) ≤ convergence_ratio · V(0) at the end T of a simulated stretch,
+  /// V non-increasing on [0, T]; see CertifyOptions.
   double convergence_ratio{0.5};
   /// V may rise by this fraction of V(0) between samples (integrator and quadrature error).
   double v_tolerance{1e-6};
@@ -43,7 +44,7 @@ struct Counterexample {
   std::string kind;         ///< "not converged", "V increased" or "V̇ > 0"
   int step{0};              ///< the set-point (step of the task) it belongs to
   Eigen::VectorXd state;    ///< x(0) = (q̃, q̇, ω) (PD family: (q̃, q̇)) [rad, rad/s, rad·s]
-  double value{0.0};        ///< ‖x(T)‖/‖x(0)‖, the rise of V, or V̇
+  double value{0.0};        ///< V(T)/V(0), the rise of V, or V̇
   std::string message;
 };
 
@@ -51,6 +52,10 @@ struct FalsificationResult {
   bool ran{false};
   int samples{0};       ///< initial states simulated
   int converged{0};     ///< of them, converged with V non-increasing
+  /// The largest V(T)/V(0) among the converged starts, the margin to convergence_ratio (NaN
+  /// when no V is followed: a PD law without exact gravity compensation).
+  double slowest_decay{std::numeric_limits<double>::quiet_NaN()};
+  double longest_horizon{0.0};  ///< the longest stretch T a converged start needed [s]
   int vdot_samples{0};  ///< states where V̇ was evaluated
   double vdot_max_normalized{0.0};  ///< max of V̇ / (‖q̃‖² + ‖q̇‖²) found [1/s]
   std::optional<Counterexample> counterexample;

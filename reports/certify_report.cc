@@ -467,8 +467,14 @@ Section FalsificationSection(const CertifyRecord& record) {
     s.blocks.push_back(Paragraph{"Not run (it runs once the obligations hold)."});
     return s;
   }
+  const std::string decay =
+      std::isfinite(f->slowest_decay)
+          ? " (the slowest ended at V(T)/V(0) = " + FormatNumber(f->slowest_decay, 3) +
+                "; the longest run needed T = " + FormatNumber(f->longest_horizon) + " s)"
+          : "";
   s.blocks.push_back(Paragraph{std::to_string(f->converged) + " of " + std::to_string(f->samples) +
-                               " sampled starts converged with V non-increasing; V̇ evaluated at " +
+                               " sampled starts converged with V non-increasing" + decay +
+                               "; V̇ evaluated at " +
                                std::to_string(f->vdot_samples) + " states, max V̇/(‖q̃‖² + ‖q̇‖²) = " +
                                FormatNumber(f->vdot_max_normalized, 4) +
                                " 1/s. Method: " + f->method + "."});

@@ -44,7 +44,12 @@ nlohmann::json RegionJson(const proofs::MezaRegion& r) {
 }
 
 nlohmann::json FalsificationJson(const std::optional<proofs::FalsificationResult>& f) {
-  if (!f) return {{"samples", 0}, {"converged", 0}, {"counterexample", nullptr}};
+  if (!f)
+    return {{"samples", 0},
+            {"converged", 0},
+            {"slowest_decay", nullptr},
+            {"longest_horizon", 0.0},
+            {"counterexample", nullptr}};
   nlohmann::json ce = nullptr;
   if (const auto& c = f->counterexample)
     ce = {{"kind", c->kind},
@@ -54,6 +59,8 @@ nlohmann::json FalsificationJson(const std::optional<proofs::FalsificationResult
           {"message", c->message}};
   return {{"samples", f->samples},
           {"converged", f->converged},
+          {"slowest_decay", Number(f->slowest_decay)},
+          {"longest_horizon", f->longest_horizon},
           {"vdot_samples", f->vdot_samples},
           {"vdot_max_normalized", Number(f->vdot_max_normalized)},
           {"counterexample", ce},

@@ -1,6 +1,8 @@
 // The falsification (proofs/falsification.h) runs on TBB's threads; its result must not depend
 // on how many there are. The Meza example's region, 32 starts and 512 V̇ samples, on one thread
-// and on two.
+// and on two. And it must find the loops that break a certificate: the simulated controller
+// differs from the one the theorem was checked for (a code error the falsification exists to
+// catch), or the convergence ratio asks for more than the horizon gives.
 
 #include "proofs/falsification.h"
 
@@ -11,6 +13,7 @@
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "proofs/certificate.h"
+#include "proofs/pd_family_proposition.h"
 
 namespace robocert::proofs {
 namespace {
@@ -49,6 +52,111 @@ TEST(Falsification, MezaResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.vdot_max_normalized, two.vdot_max_normalized);  // bit-identical
   EXPECT_LT(one.vdot_max_normalized, 0.0);                         // V̇ < 0 where it was sampled
   EXPECT_EQ(one.counterexample.has_value(), two.counterexample.has_value());
+}
+
+// The theorem, region and bounds of a Meza config, checked as `certify` does.
+struct MezaCase {
+  analysis::Config config;
+  ControllerTheorem theorem;
+  MezaRegion region;
+};
+
+MezaCase LoadMeza(const std::string& path) {
+  MezaCase m{analysis::LoadConfig(path), {}, {}};
+  analysis::BoundsOptions bounds_options;
+  bounds_options.rel_gap = m.config.certify.rel_gap;
+  const auto bounds = analysis::CachedJointSpaceBounds(
+      m.config.robot, models::DefaultJointBox(m.config.robot), bounds_options);
+  m.theorem = CheckControllerTheorem(m.config.controller, m.config.robot, bounds);
+  if (m.theorem.status == Status::kHolds)
+    m.region = ComputeMezaRegion(*m.theorem.meza_law, *m.theorem.meza, bounds, m.config.robot,
+                                 m.config.task.setpoints);
+  return m;
+}
+
+TEST(Falsification, MezaReportsTheSlowestDecayOfV) {
+  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  ASSERT_EQ(m.theorem.status, Status::kHolds);
+  ASSERT_TRUE(m.region.valid);
+  FalsificationOptions options;
+  options.samples = 32;
+  options.vdot_samples = 64;
+  const FalsificationResult r = FalsifyMeza(*m.theorem.meza_law, m.region, m.config.controller,
+                                            m.config.robot, m.config.task.setpoints, options);
+  ASSERT_FALSE(r.counterexample);
+  EXPECT_GT(r.slowest_decay, 0.0);
+  EXPECT_LE(r.slowest_decay, options.convergence_ratio);
+  EXPECT_GE(r.longest_horizon, options.first_horizon);
+  EXPECT_LE(r.longest_horizon, options.horizon);
+}
+
+// After the whole 20 s horizon the example's first start is at V(T)/V(0) = 0.0142 (measured; its
+// integral mode decays slowly): asking for 0.01 must end in "not converged" at that start, with
+// the value V(T)/V(0), not ‖x(T)‖/‖x(0)‖ (of the order of its square root).
+TEST(Falsification, MezaRatioBelowTheSlowestDecayIsNotConverged) {
+  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  ASSERT_TRUE(m.region.valid);
+  FalsificationOptions options;
+  options.samples = 32;
+  options.vdot_samples = 64;
+  options.convergence_ratio = 0.01;
+  const FalsificationResult r = FalsifyMeza(*m.theorem.meza_law, m.region, m.config.controller,
+                                            m.config.robot, m.config.task.setpoints, options);
+  ASSERT_TRUE(r.counterexample);
+  EXPECT_EQ(r.counterexample->kind, "not converged");
+  EXPECT_GT(r.counterexample->value, 0.01);
+  EXPECT_LT(r.counterexample->value, 0.05);
+  EXPECT_EQ(r.samples, 1);  // the tally stops at the first counterexample
+  EXPECT_EQ(r.converged, 0);
+}
+
+// The simulated PID lost its damping (K_d = 0) while V is the one of the certified gains: V must
+// rise (it does within the first stretch), and the run is reported with the start that shows it.
+TEST(Falsification, MezaFindsThePidThatLostItsDamping) {
+  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  ASSERT_TRUE(m.region.valid);
+  controllers::ControllerSpec undamped = m.config.controller;
+  std::get<controllers::PidParameters>(undamped.parameters).Kd.setZero();
+  FalsificationOptions options;
+  options.samples = 8;
+  options.vdot_samples = 64;
+  const FalsificationResult r = FalsifyMeza(*m.theorem.meza_law, m.region, undamped,
+                                            m.config.robot, m.config.task.setpoints, options);
+  ASSERT_TRUE(r.counterexample);
+  EXPECT_EQ(r.counterexample->kind, "V increased");
+  EXPECT_GT(r.counterexample->value, 0.0);
+  EXPECT_EQ(r.counterexample->state.size(), 6);
+}
+
+// PD + gravity compensation checked with damping, simulated without (K_v = 1e-12, the smallest
+// the controller accepts is > 0): V = ½q̇ᵀMq̇ + U is conserved to the integrator's accuracy, so
+// no start converges.
+TEST(Falsification, PdFamilyFindsTheLoopWithoutDamping) {
+  const analysis::Config config = analysis::LoadConfig("examples/pd-gravity.yaml");
+  analysis::BoundsOptions bounds_options;
+  bounds_options.rel_gap = config.certify.rel_gap;
+  const auto bounds = analysis::CachedJointSpaceBounds(
+      config.robot, models::DefaultJointBox(config.robot), bounds_options);
+  const ControllerTheorem theorem = CheckControllerTheorem(config.controller, config.robot, bounds);
+  ASSERT_EQ(theorem.status, Status::kHolds);
+  FalsificationOptions options;
+  options.samples = 4;
+  const FalsificationResult damped = FalsifyPdFamily(theorem, config.controller, config.robot,
+                                                     config.task.setpoints, options);
+  EXPECT_FALSE(damped.counterexample);
+  EXPECT_EQ(damped.converged, 4);
+  EXPECT_LT(damped.slowest_decay, 1e-3);
+  controllers::ControllerSpec undamped = config.controller;
+  std::get<controllers::PdParameters>(undamped.parameters).Kv.setConstant(1e-12);
+  const FalsificationResult r =
+      FalsifyPdFamily(theorem, undamped, config.robot, config.task.setpoints, options);
+  ASSERT_TRUE(r.counterexample);
+  EXPECT_EQ(r.converged, 0);
+  if (r.counterexample->kind == "not converged") {
+    EXPECT_GT(r.counterexample->value, 0.99);  // V(T)/V(0): conserved
+  } else {
+    EXPECT_EQ(r.counterexample->kind, "V increased");  // the integrator's drift, above 1e-6 V(0)
+  }
 }
 
 }  // namespace
