@@ -31,7 +31,7 @@ struct CertifyOptions {
   /// Falsification: a start converged when V(T) ≤ convergence_ratio · V(0) at the end T of a
   /// stretch, with V non-increasing on [0, T]. V, not ‖x‖: x = (q̃, q̇, ω) mixes units. On the
   /// Meza example every start gets there within 8 s, and after the whole 20 s horizon the
-  /// slowest is at 0.079, so 0.5 passes a correct loop with a wide margin and fails one whose
+  /// slowest is at 0.088, so 0.5 passes a correct loop with a wide margin and fails one whose
   /// V does not fall. A shorter horizon needs a larger ratio.
   double convergence_ratio{0.5};
   double initial_error{1.5707963267948966};  ///< PD family: initial errors in [−b, b] [rad]

@@ -31,13 +31,14 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   return o;
 }
 
-// A point of the unit ball in `dims` dimensions from the Halton point u ∈ (0, 1)^(dims+1) at
-// *index (advanced past it): the direction from the normal quantiles of u_1…u_dims (a Gaussian
-// vector's direction is uniform on the sphere), the radius u_{dims+1}^(1/dims) (uniform in
-// volume). Rejection from the cube [−1, 1]^dims would need 2^dims / vol(ball) ≈ 1.5e8 points a
-// sample in the 21 dimensions of a seven-joint PID's state.
+// A point of the unit ball in `dims` dimensions from the scrambled Halton point
+// u ∈ (0, 1)^(dims+1) at *index (advanced past it): the direction from the normal quantiles of
+// u_1…u_dims (a Gaussian vector's direction is uniform on the sphere), the radius
+// u_{dims+1}^(1/dims) (uniform in volume). Rejection from the cube [−1, 1]^dims would need
+// 2^dims / vol(ball) ≈ 1.5e8 points a sample in the 21 dimensions of a seven-joint PID's state;
+// plain Halton points would give the first starts there nearly one direction.
 Eigen::VectorXd BallPoint(int* index, int dims) {
-  const Eigen::VectorXd u = analysis::HaltonPoint((*index)++, dims + 1);  // in (0, 1): index ≥ 1
+  const Eigen::VectorXd u = analysis::ScrambledHaltonPoint((*index)++, dims + 1);
   Eigen::VectorXd g(dims);
   for (int i = 0; i < dims; ++i) g[i] = std::sqrt(2.0) * boost::math::erf_inv(2.0 * u[i] - 1.0);
   const double norm = g.norm();

@@ -90,7 +90,7 @@ TEST(Falsification, MezaReportsTheSlowestDecayOfV) {
   EXPECT_LE(r.longest_horizon, options.horizon);
 }
 
-// After the whole 20 s horizon the example's first start is at V(T)/V(0) = 0.0142 (measured; its
+// After the whole 20 s horizon the example's first start is at V(T)/V(0) = 0.0245 (measured; its
 // integral mode decays slowly): asking for 0.01 must end in "not converged" at that start, with
 // the value V(T)/V(0), not ‖x(T)‖/‖x(0)‖ (of the order of its square root).
 TEST(Falsification, MezaRatioBelowTheSlowestDecayIsNotConverged) {
