@@ -40,4 +40,12 @@ double AngleUnitToRadians(const std::string& units, const std::string& option) {
   throw InputError("command line", option, "rad or deg", units);
 }
 
+CLI::Validator NonEmpty() {
+  return CLI::Validator(
+      [](const std::string& value) {
+        return value.empty() ? std::string("expected a value, got an empty string") : std::string();
+      },
+      "NONEMPTY");
+}
+
 }  // namespace robocert::cli

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
 namespace robocert::cli {
@@ -17,5 +18,9 @@ Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& opti
 /// The factor that converts an angle given in `units` ("rad" or "deg") to radians. Throws
 /// InputError naming `option` otherwise.
 double AngleUnitToRadians(const std::string& units, const std::string& option);
+
+/// Rejects an empty value: for the options whose absence means "default" or "do not write",
+/// `--json "$OUT"` with OUT unset must be an error (exit 2), not a silently skipped record.
+CLI::Validator NonEmpty();
 
 }  // namespace robocert::cli

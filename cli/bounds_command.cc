@@ -8,6 +8,7 @@
 
 #include "analysis/bounds_cache.h"
 #include "analysis/joint_space_bounds.h"
+#include "cli/arguments.h"
 #include "cli/commands.h"
 #include "models/catalog.h"
 #include "models/input_error.h"
@@ -130,7 +131,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
   };
   auto arguments = std::make_shared<Arguments>();
   command->add_option("ROBOT", arguments->robot, "catalog name or .yaml/.urdf file")->required();
-  command->add_option("--box", arguments->box, "joint box \"lo,hi;lo,hi;...\" [rad or m]; default: the joint limits, [−π, π] for unlimited revolute joints");
+  command->add_option("--box", arguments->box, "joint box \"lo,hi;lo,hi;...\" [rad or m]; default: the joint limits, [−π, π] for unlimited revolute joints")->check(NonEmpty());
   command->add_option("--rel-gap", arguments->options.rel_gap, "target relative gap of every enclosure")->capture_default_str();
   command->add_option("--time-limit", arguments->options.time_limit, "budget of the branch-and-bound searches [s]")->capture_default_str();
   command->add_option("--starts", arguments->options.starts, "Ipopt starts per program")->capture_default_str();

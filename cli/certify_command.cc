@@ -13,6 +13,7 @@
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
+#include "cli/arguments.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
@@ -83,15 +84,15 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = app.add_subcommand(
       "certify", "Certify a config's gains: obligations, domain of attraction, falsification");
   command->add_option("CONFIG", options->config, "config file (docs/config.md)")->required();
-  command->add_option("--json", options->json, "write the full record as JSON here");
-  command->add_option("--junit", options->junit, "write one JUnit testcase per obligation here");
+  command->add_option("--json", options->json, "write the full record as JSON here")->check(NonEmpty());
+  command->add_option("--junit", options->junit, "write one JUnit testcase per obligation here")->check(NonEmpty());
   command->add_option("--rel-gap", options->rel_gap, "target relative gap of the bounds (overrides certify.rel_gap)");
   command->add_option("--time-limit", options->time_limit, "time budget of the bounds [s] (overrides certify.time_limit)");
   command->add_option("--threads", options->threads, "bounds: run the four searches concurrently when > 1")
       ->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "compute the bounds even when a cached result exists");
   command->add_option("--report", options->report,
-                      "write report.html, report.md, record.json and the plots (SVG) here");
+                      "write report.html, report.md, record.json and the plots (SVG) here")->check(NonEmpty());
   command->add_option("--report-grid", options->report_grid,
                       "report: basin grid points per axis on the (q~1, q~2) slice")
       ->capture_default_str();
@@ -107,7 +108,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"auto", "controller", "omega-zero"}))
       ->capture_default_str();
   command->add_option("--gnuplot", options->gnuplot,
-                      "report: the gnuplot executable (default: $ROBOCERT_GNUPLOT, else gnuplot)");
+                      "report: the gnuplot executable (default: $ROBOCERT_GNUPLOT, else gnuplot)")->check(NonEmpty());
   command->callback([options, exit_code] {
     const auto start = std::chrono::steady_clock::now();
     reports::ReportOptions report_options;

@@ -63,7 +63,7 @@ void AddDynamicsCommand(CLI::App& app, int* exit_code) {
   command->add_option("ROBOT", args->robot, "catalog name or a .yaml/.urdf file")->required();
   command->add_option("--q", args->q, "joint positions, comma-separated (one per joint)")
       ->required();
-  command->add_option("--qd", args->qd, "joint velocities, comma-separated (default zero)");
+  command->add_option("--qd", args->qd, "joint velocities, comma-separated (default zero)")->check(NonEmpty());
   command->add_option("--units", args->units, "angle unit of --q and --qd: rad (default) or deg");
   command->add_flag("--json", args->json, "print JSON (SI units)");
   command->callback([=] {

@@ -13,6 +13,7 @@
 #include "analysis/metrics.h"
 #include "analysis/simulator.h"
 #include "analysis/trace_csv.h"
+#include "cli/arguments.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
 #include "reports/provenance.h"
@@ -90,7 +91,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = app.add_subcommand(
       "simulate", "Run a config's task in closed loop; print step-response metrics");
   command->add_option("CONFIG", options->config, "config file (docs/config.md)")->required();
-  command->add_option("--csv", options->csv, "write the trace (t, q, qd, q_d, tau) as CSV here");
+  command->add_option("--csv", options->csv, "write the trace (t, q, qd, q_d, tau) as CSV here")->check(NonEmpty());
   command->add_flag("--json", options->json, "print the metrics as JSON");
   command->callback([options, exit_code] {
     const analysis::Config config = analysis::LoadConfig(options->config);

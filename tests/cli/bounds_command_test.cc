@@ -94,7 +94,8 @@ TEST_F(BoundsCommand, BadBoxExitsTwoNamingTheField) {
                         Case{"0,1;nan,1", "box[1]"},       // NaN
                         Case{"0,1", "one interval per joint"},  // wrong dimension
                         Case{"0,1;0,1;0,1", "one interval per joint"},
-                        Case{"0,1;x,1", "box[1]"}}) {
+                        Case{"0,1;x,1", "box[1]"},
+                        Case{"", "--box: expected a value"}}) {  // given but empty: no default
     SCOPED_TRACE(c.box);
     const auto result = RunCli(std::string("bounds cicese-2dof --no-cache --box '") + c.box + "'");
     EXPECT_EQ(result.exit_code, 2);

@@ -198,6 +198,16 @@ TEST(CertifyCommand, ZeroThreadsExitsTwoNamingTheField) {
   EXPECT_THAT(result.err, HasSubstr("bounds.threads"));
 }
 
+// `--json "$OUT"` with OUT unset: a CI gate must not pass without the record it asked for.
+TEST(CertifyCommand, EmptyOutputPathExitsTwoNamingTheOption) {
+  for (const std::string option : {"--json", "--junit", "--report"}) {
+    SCOPED_TRACE(option);
+    const auto result = RunCli("certify examples/meza-fuzzy-pid.yaml " + option + " ''");
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_THAT(result.err, HasSubstr(option + ": expected a value"));
+  }
+}
+
 TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {
   std::filesystem::create_directories(kTemp);
   const auto junit = kTemp / "junit.xml";
