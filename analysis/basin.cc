@@ -22,6 +22,13 @@ std::string Field(const std::string& name, const Value& value, const std::string
   return out.str();
 }
 
+// The basin needs a trajectory's end, not its trace: in sampled mode only t = 0 and the end are
+// recorded.
+SimulatorOptions EndStateOnly(SimulatorOptions simulation) {
+  simulation.trace_stride = std::numeric_limits<int>::max();
+  return simulation;
+}
+
 }  // namespace
 
 std::string Validate(const BasinOptions& o, int n) {
@@ -52,6 +59,11 @@ std::string Validate(const BasinOptions& o, int n) {
   return "";
 }
 
+std::string ValidateLength(const BasinOptions& options, const SimulatorOptions& simulation,
+                           const std::string& field) {
+  return ValidateLength(options.horizon, EndStateOnly(simulation), field);
+}
+
 BasinResult ComputeBasin(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Eigen::VectorXd& q_d,
                          const SimulatorOptions& simulation, const BasinOptions& options) {
@@ -69,6 +81,8 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
   // Options and task are checked once here, so that a failure inside a trajectory can only
   // come from the closed loop itself.
   if (const std::string m = Validate(simulation, n); !m.empty()) throw std::invalid_argument(m);
+  if (const std::string m = ValidateLength(options, simulation, "horizon"); !m.empty())
+    throw std::invalid_argument(m);
 
   BasinResult result;
   result.options = options;
@@ -83,8 +97,7 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
   result.final_error.assign(points, inf);
   result.final_velocity.assign(points, inf);
 
-  SimulatorOptions end_state_only = simulation;  // the trace is not needed, its end is
-  end_state_only.trace_stride = std::numeric_limits<int>::max();
+  const SimulatorOptions end_state_only = EndStateOnly(simulation);
   const auto simulate_point = [&](int index) {
     const int a = index % grid, b = index / grid;
     Eigen::VectorXd q0 = q_d;

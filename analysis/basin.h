@@ -45,6 +45,12 @@ struct BasinOptions {
 /// names (--slice, --grid, --range-deg, --horizon, --threads, ...).
 std::string Validate(const BasinOptions& options, int n);
 
+/// Empty when a trajectory of options.horizon fits the simulator's limits (ValidateLength in
+/// simulator.h) with `simulation`, of which the basin keeps each trajectory's end state only;
+/// else "`field` = HORIZON: RULE".
+std::string ValidateLength(const BasinOptions& options, const SimulatorOptions& simulation,
+                           const std::string& field);
+
 /// The classified grid. Point (a, b) has q̃_i = axis[a], q̃_j = axis[b] and index a + grid·b.
 struct BasinResult {
   BasinOptions options;
@@ -71,8 +77,8 @@ struct BasinResult {
 /// controller state of options.controller_state, holding q_d for options.horizon with `simulation` (its saturation flag as given: the CLI turns it on).
 /// Runs in parallel with TBB; the result does not depend on the number of threads (each point is
 /// an independent, deterministic simulation stored by its index).
-/// @throws std::invalid_argument on invalid options, a q_d of the wrong size, or a controller
-/// for another number of joints.
+/// @throws std::invalid_argument on invalid options, a horizon longer than ValidateLength
+/// allows, a q_d of the wrong size, or a controller for another number of joints.
 BasinResult ComputeBasin(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Eigen::VectorXd& q_d,
                          const SimulatorOptions& simulation, const BasinOptions& options);

@@ -195,7 +195,15 @@ CertifyOptions ReadCertify(const YamlField& s, double rad_per, const std::string
   if (auto f = s.Optional("vdot_samples")) {
     o.vdot_samples = static_cast<int>(controllers::ReadInteger(*f, 0, 10000000, "a sample count"));
   }
-  if (auto f = s.Optional("horizon")) o.horizon = ReadNonNegative(*f, "a time in s", true);
+  if (auto f = s.Optional("horizon")) {
+    // The Meza falsification records a trace every 5 ms: 1e4 s is 2e6 samples a start.
+    o.horizon = ReadNonNegative(*f, "a time in s up to 10000", true);
+    if (o.horizon > 1e4) {
+      std::ostringstream found;
+      found << o.horizon;
+      f->Fail("a time in s up to 10000", found.str());
+    }
+  }
   if (auto f = s.Optional("first_horizon")) {
     o.first_horizon = ReadNonNegative(*f, "a time in s", true);
   }
@@ -237,6 +245,13 @@ Config ParseConfig(const std::string& text, const std::string& source,
   if (auto f = root.Optional("simulation")) {
     config.simulation = ReadSimulation(*f, n, rad_per, units);
   }
+  // The key that sets the task's length: duration, hold × the set-points, or settle + hold.
+  const YamlField task = root.Required("task");
+  const std::string length = task.Has("duration") ? "task.duration"
+                             : task.Has("hold")   ? "task.hold"
+                                                  : "task.step.hold";
+  controllers::ThrowIfInvalid(
+      ValidateLength(config.task.duration, config.simulation, length), source);
   if (auto f = root.Optional("metrics")) config.metrics = ReadMetrics(*f, rad_per, units);
   if (auto f = root.Optional("certify")) config.certify = ReadCertify(*f, rad_per, units);
   return config;

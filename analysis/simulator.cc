@@ -410,6 +410,32 @@ models::RobotModel<double> PlantModel(const models::RobotModel<double>& robot,
   return plant;
 }
 
+std::string ValidateLength(double duration, const SimulatorOptions& options,
+                           const std::string& field) {
+  std::ostringstream out;
+  out << field << " = " << duration << ": ";
+  if (options.control_period > 0.0) {
+    const double periods = duration / options.control_period;
+    const double samples = periods / std::max(1, options.trace_stride) + 1.0;
+    if (periods > kMaxControlPeriods) {
+      out << "at most " << static_cast<long>(kMaxControlPeriods) << " control periods of "
+          << options.control_period << " s (simulation.control_period)";
+      return out.str();
+    }
+    if (samples > kMaxTraceSamples) {
+      out << "at most " << static_cast<long>(kMaxTraceSamples)
+          << " trace samples, one a control period of "
+          << options.control_period << " s (simulation.control_period)";
+      return out.str();
+    }
+  } else if (duration / options.output_period + 1.0 > kMaxTraceSamples) {
+    out << "at most " << static_cast<long>(kMaxTraceSamples) << " trace samples, one every "
+        << options.output_period << " s (raise simulation.output_period)";
+    return out.str();
+  }
+  return "";
+}
+
 SimulationTrace Simulate(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Task& task,
                          const SimulatorOptions& options) {
@@ -424,6 +450,8 @@ void SimulateInto(const models::RobotModel<double>& robot,
   const int n = robot.dof();
   if (const std::string m = Validate(options, n); !m.empty()) throw std::invalid_argument(m);
   if (const std::string m = Validate(task, n, "task"); !m.empty()) throw std::invalid_argument(m);
+  if (const std::string m = ValidateLength(task.duration, options, "task.duration"); !m.empty())
+    throw std::invalid_argument(m);
   if (controller.dof() != n) {
     throw std::invalid_argument("simulate: controller " + controller.Name() + " is for " +
                                 std::to_string(controller.dof()) + " joints, the robot has " +

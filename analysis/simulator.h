@@ -52,6 +52,16 @@ struct SimulatorOptions {
 /// Empty when valid for a robot with n joints; else "simulation.FIELD = VALUE: RULE".
 std::string Validate(const SimulatorOptions& options, int n);
 
+/// The most samples one trace holds (for seven joints about 2.9 GB) and the most control
+/// periods one simulation steps (an int counts them): a longer task is refused, not attempted.
+inline constexpr double kMaxTraceSamples = 1e7;
+inline constexpr double kMaxControlPeriods = 1e9;
+
+/// Empty when a simulation of `duration` seconds with `options` stays within kMaxTraceSamples
+/// and kMaxControlPeriods; else "`field` = DURATION: RULE" saying which option would shorten it.
+std::string ValidateLength(double duration, const SimulatorOptions& options,
+                           const std::string& field);
+
 /// The sampled signals, one column per sample instant t_k.
 struct SimulationTrace {
   Eigen::VectorXd t;        ///< sample times [s], size N

@@ -19,6 +19,7 @@
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "cli/commands.h"
+#include "controllers/yaml_values.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
 #include "proofs/certified_slice.h"
@@ -227,6 +228,9 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       simulation.integrator = analysis::Integrator::kRk4;
       if (simulation.control_period > 0.0) simulation.rk4_step = simulation.control_period;
     }
+    if (const std::string m = analysis::ValidateLength(basin_options, simulation, "--horizon");
+        !m.empty())
+      controllers::ThrowIfInvalid(m, "command line");
     const Eigen::VectorXd& q_d = config.task.setpoints.front();
     const proofs::SliceStart slice_start = options->start == "omega-zero"
                                                ? proofs::SliceStart::kOmegaZero

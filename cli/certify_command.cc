@@ -10,10 +10,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "analysis/basin.h"
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/arguments.h"
+#include "controllers/yaml_values.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
@@ -129,6 +131,14 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       reports::PrepareReportDirectory(options->report);
     }
     const analysis::Config config = analysis::LoadConfig(options->config);
+    if (!options->report.empty()) {
+      analysis::BasinOptions basin;
+      basin.horizon = report_options.basin_horizon;
+      if (const std::string m =
+              analysis::ValidateLength(basin, config.simulation, "--report-horizon");
+          !m.empty())
+        controllers::ThrowIfInvalid(m, "command line");
+    }
     analysis::BoundsOptions bounds_options;
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
     bounds_options.time_limit = options->time_limit.value_or(config.certify.time_limit);

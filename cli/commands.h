@@ -14,6 +14,7 @@ enum ExitCode : int {
   kRejected = 1,      ///< certify: rejected or refuted; simulate: did not converge
   kBadInput = 2,      ///< malformed input or arguments
   kInconclusive = 3,  ///< certify: inconclusive; bounds: time limit reached before the gap
+  kInternalError = 4,  ///< an exception no check foresaw (a bug, or out of memory): no verdict
 };
 
 void AddModelCommand(CLI::App& app, int* exit_code);

@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
   } catch (const robocert::InputError& e) {
     std::cerr << "robocert: error: " << e.what() << "\n";
     return kBadInput;
+  } catch (const std::exception& e) {  // a message and an exit code, never an abort
+    std::cerr << "robocert: internal error: " << e.what()
+              << " (please report it with the command and its input)\n";
+    return kInternalError;
   }
   return exit_code;
 }

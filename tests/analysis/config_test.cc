@@ -53,6 +53,16 @@ std::string ErrorOf(const std::string& text) {
   return "";
 }
 
+// A task the simulator cannot hold (a trace of 3e9 s every 1 ms) is refused when the config is
+// read, naming the key that sets its length; so is a falsification horizon beyond 1e4 s.
+TEST(Config, TooLongATaskOrHorizonNamesItsKey) {
+  EXPECT_THAT(ErrorOf(Replace(kMeza, "hold: 2.0", "hold: 1e9")),
+              HasSubstr("test.yaml: task.hold: expected at most 1000000000 control periods"));
+  EXPECT_THAT(ErrorOf(kMeza + "certify: {horizon: 1e5}\n"),
+              HasSubstr("test.yaml: certify.horizon: expected a time in s up to 10000, got 100000"));
+  EXPECT_EQ(ErrorOf(kMeza + "certify: {horizon: 1e4}\n"), "");
+}
+
 TEST(Config, ParsesTheMezaExampleAndConvertsDegreesExactly) {
   const Config config = ParseConfig(kMeza, "test.yaml");
   EXPECT_EQ(config.robot.dof(), 2);

@@ -439,6 +439,29 @@ TEST(Simulator, PayloadOnThePlantLeavesAnErrorThatPdWithTheNominalModelCannotRem
   EXPECT_GT(e.cwiseAbs().maxCoeff(), 1e-3);
 }
 
+// A trace of 1e9 s every millisecond would need 1e12 samples (its count overflowed an int and
+// the allocation aborted): the length is refused before anything is allocated, with the option
+// that would shorten it.
+TEST(Simulator, RefusesATaskLongerThanTheTraceHolds) {
+  SimulatorOptions continuous;
+  EXPECT_EQ(ValidateLength(9999.0, continuous, "task.duration"), "");  // 1e7 samples at 1 ms
+  EXPECT_THAT(ValidateLength(1e9, continuous, "task.duration"),
+              ::testing::AllOf(::testing::HasSubstr("task.duration = 1e+09"),
+                               ::testing::HasSubstr("simulation.output_period")));
+  SimulatorOptions sampled;
+  sampled.control_period = 1e-3;
+  EXPECT_THAT(ValidateLength(1e5, sampled, "task.duration"),
+              ::testing::HasSubstr("trace samples"));
+  sampled.trace_stride = 1000;  // the end state only: the trace is short, the periods count
+  EXPECT_EQ(ValidateLength(1e5, sampled, "task.duration"), "");
+  EXPECT_THAT(ValidateLength(1e7, sampled, "task.duration"),
+              ::testing::HasSubstr("control periods"));
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  EXPECT_THROW(Simulate(robot, pd, SetpointTask(kSetpoint, 1e9, Eigen::Vector2d::Zero()), continuous),
+               std::invalid_argument);
+}
+
 TEST(Simulator, RejectsBackwardDifferenceInContinuousTime) {
   SimulatorOptions o;
   o.velocity.type = VelocityEstimatorType::kBackwardDifference;

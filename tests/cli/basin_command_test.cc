@@ -97,6 +97,12 @@ TEST(BasinCommand, OmegaZeroStartNeedsAMezaTypeLaw) {
   EXPECT_THAT(r.err, HasSubstr("Meza"));
 }
 
+TEST(BasinCommand, HorizonBeyondTheSimulatorsLimitExitsTwo) {
+  const auto r = RunCli("basin examples/pd-gravity.yaml --grid 3 --horizon 1e9 --no-certified");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--horizon: expected at most 1000000000 control periods"));
+}
+
 TEST(BasinCommand, NoCertifiedSkipsTheCertificate) {
   const auto r = RunCli("basin examples/pd-gravity.yaml --grid 3 --range-deg 30 --horizon 1 "
                         "--no-certified --json");
