@@ -1,5 +1,6 @@
 #include "controllers/yaml_values.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -12,6 +13,21 @@ std::string JoinChoices(const std::vector<std::string>& choices) {
   std::string out;
   for (const std::string& c : choices) out += (out.empty() ? "" : ", ") + c;
   return out;
+}
+
+// "a positive time in s" from "a time in s": the article of `what` gives way to the sign's.
+std::string Signed(bool strictly_positive, const std::string& what) {
+  std::string noun = what;
+  for (const std::string article : {"a ", "an "})
+    if (noun.rfind(article, 0) == 0) noun = noun.substr(article.size());
+  return (strictly_positive ? "a positive " : "a non-negative ") + noun;
+}
+
+// "gain in N·m/rad" from "gains in N·m/rad": what one element of a list of `what` is.
+std::string Singular(const std::string& what) {
+  const std::size_t end = std::min(what.find(' '), what.size());
+  if (end > 1 && what[end - 1] == 's') return what.substr(0, end - 1) + what.substr(end);
+  return what;
 }
 
 }  // namespace
@@ -31,8 +47,7 @@ Eigen::VectorXd ReadGains(const models::YamlField& field, int n, const std::stri
   const std::vector<models::YamlField> elements = field.Elements();
   for (int i = 0; i < n; ++i) {
     if (strictly_positive ? !(v[i] > 0.0) : !(v[i] >= 0.0)) {
-      elements[i].Fail(std::string(strictly_positive ? "a positive " : "a non-negative ") + what,
-                       elements[i].Describe());
+      elements[i].Fail(Signed(strictly_positive, Singular(what)), elements[i].Describe());
     }
   }
   return v;
@@ -42,8 +57,7 @@ double ReadNonNegative(const models::YamlField& field, const std::string& what,
                        bool strictly_positive) {
   const double x = field.Number(what);
   if (strictly_positive ? !(x > 0.0) : !(x >= 0.0)) {
-    field.Fail(std::string(strictly_positive ? "a positive " : "a non-negative ") + what,
-               field.Describe());
+    field.Fail(Signed(strictly_positive, what), field.Describe());
   }
   return x;
 }

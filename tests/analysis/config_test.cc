@@ -119,7 +119,10 @@ TEST(Config, BadConfigsThrowInputErrorNamingTheKey) {
   const std::string pd = "robot: cicese-2dof\nunits: rad\ncontroller: {type: pd-gravity, kp: "
                          "[100, 10], kv: [10, 1]}\ntask: {setpoint: [0.5, 0.5], duration: 1}\n";
   EXPECT_EQ(ErrorOf(pd), "");
-  EXPECT_THAT(ErrorOf(Replace(pd, "kp: [100, 10]", "kp: [100, -10]")), HasSubstr("controller.kp[1]"));
+  EXPECT_THAT(ErrorOf(Replace(pd, "kp: [100, 10]", "kp: [100, -10]")),
+              HasSubstr("controller.kp[1]: expected a positive gain in N·m/rad, got -10"));
+  EXPECT_THAT(ErrorOf(Replace(kMeza, "control_period: 0.001", "control_period: -1")),
+              HasSubstr("expected a non-negative period in s (0: continuous time), got -1"));
   EXPECT_THAT(ErrorOf(Replace(pd, "kv: [10, 1]", "kv: [10, 1, 1]")),
               HasSubstr("controller.kv: expected a list of 2"));
 }
