@@ -1,12 +1,12 @@
 #include "analysis/config.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "controllers/yaml_values.h"
 #include "models/catalog.h"
 #include "models/input_error.h"
+#include "models/text_file.h"
 #include "models/yaml_reader.h"
 
 namespace robocert::analysis {
@@ -258,12 +258,9 @@ Config ParseConfig(const std::string& text, const std::string& source,
 }
 
 Config LoadConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "a readable config file", "cannot open it");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = models::ReadTextFile(path, "a readable config file");
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  return ParseConfig(text.str(), path, parent.empty() ? "." : parent.string());
+  return ParseConfig(text, path, parent.empty() ? "." : parent.string());
 }
 
 }  // namespace robocert::analysis

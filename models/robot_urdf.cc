@@ -1,7 +1,6 @@
 #include "models/robot_urdf.h"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <mutex>
@@ -14,6 +13,7 @@
 
 #include "models/frame.h"
 #include "models/input_error.h"
+#include "models/text_file.h"
 
 namespace robocert::models {
 namespace {
@@ -296,12 +296,7 @@ RobotModel<double> ParseRobotUrdf(const std::string& xml, const std::string& sou
 }
 
 RobotModel<double> LoadRobotUrdf(const std::string& path, const UrdfOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable URDF file", "it cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "a readable URDF file", "a read error");
-  return ParseRobotUrdf(text.str(), path, options);
+  return ParseRobotUrdf(ReadTextFile(path, "a readable URDF file"), path, options);
 }
 
 }  // namespace robocert::models

@@ -1,13 +1,12 @@
 #include "models/robot_yaml.h"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 
 #include "models/frame.h"
 #include "models/input_error.h"
+#include "models/text_file.h"
 #include "models/yaml_reader.h"
 
 namespace robocert::models {
@@ -282,12 +281,7 @@ RobotModel<double> ParseRobotYaml(const std::string& text, const std::string& so
 }
 
 RobotModel<double> LoadRobotYaml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable robot file", "it cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "a readable robot file", "a read error");
-  return ParseRobotYaml(text.str(), path);
+  return ParseRobotYaml(ReadTextFile(path, "a readable robot file"), path);
 }
 
 }  // namespace robocert::models

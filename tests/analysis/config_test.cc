@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -55,6 +56,22 @@ std::string ErrorOf(const std::string& text) {
 
 // A task the simulator cannot hold (a trace of 3e9 s every 1 ms) is refused when the config is
 // read, naming the key that sets its length; so is a falsification horizon beyond 1e4 s.
+TEST(Config, LoadConfigNamesADirectoryAndAMissingFile) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "robocert-config.yaml").string();
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(
+      {
+        try {
+          LoadConfig(dir);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr(dir + ": expected a readable config file, got a directory"));
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(LoadConfig("/nonexistent/config.yaml"), InputError);
+}
+
 TEST(Config, TooLongATaskOrHorizonNamesItsKey) {
   EXPECT_THAT(ErrorOf(Replace(kMeza, "hold: 2.0", "hold: 1e9")),
               HasSubstr("test.yaml: task.hold: expected at most 1000000000 control periods"));

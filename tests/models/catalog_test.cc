@@ -1,6 +1,7 @@
 #include "models/catalog.h"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -85,7 +86,24 @@ TEST(Catalog, LoadRobotNamesAMissingFile) {
       FAIL() << path;
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), path);
-      EXPECT_THAT(e.what(), HasSubstr("cannot be opened"));
+      EXPECT_THAT(e.what(), HasSubstr("got no such file"));
+    }
+  }
+}
+
+// An ifstream opens a directory and reads nothing: the error must say "a directory", not that
+// the document is empty.
+TEST(Catalog, LoadRobotNamesADirectory) {
+  const std::filesystem::path temp = std::filesystem::temp_directory_path();
+  for (const std::string& path : {(temp / "robocert-dir.urdf").string(),
+                                 (temp / "robocert-dir.yaml").string()}) {
+    std::filesystem::create_directories(path);
+    try {
+      LoadRobot(path);
+      FAIL() << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_THAT(e.what(), HasSubstr("got a directory"));
     }
   }
 }
