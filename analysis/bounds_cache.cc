@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 /// Bumped whenever the file layout or the algorithms change what a key's result would be.
-constexpr int kFormatVersion = 5;  // 5: rotational-energy floor under λ_min; 4: gravity relaxation caps g and ∂g/∂q; 3: k_c over (q, unit x)
+constexpr int kFormatVersion = 6;  // 6: last-column caps on |M_in|; 5: rotational-energy floor under λ_min; 4: gravity relaxation caps g and ∂g/∂q; 3: k_c over (q, unit x)
 
 /// A double as an exact hexadecimal float ("0x1.8p+1", "inf", "-inf"): exact in both directions
 /// whatever the rounding mode.

@@ -13,6 +13,7 @@
 #include "analysis/interval_branch_and_bound.h"
 #include "analysis/ipopt_extremum.h"
 #include "analysis/low_discrepancy.h"
+#include "analysis/last_column_cap.h"
 #include "analysis/rotational_energy_floor.h"
 #include "models/input_error.h"
 
@@ -448,12 +449,14 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
     families[2].programs.push_back({{ProgramKind::kInertia, i, j, 1.0}, {ProgramKind::kInertia, i, j, -1.0}});
   families[2].programs.push_back({{ProgramKind::kEigenMax}});
   families[2].programs.push_back({{ProgramKind::kEigenMin}});
-  // The search maximises −λ_min: the rotational-energy floor caps it at −floor.
+  // Closed-form caps: the last link's on the last column of M, and the rotational-energy floor
+  // on −λ_min (the search maximises −λ_min).
+  families[2].known_upper.assign(families[2].programs.size(), std::numeric_limits<double>::infinity());
+  const std::vector<double> last_column = LastColumnCaps(robot);
+  for (size_t p = 0; p < pairs.size(); ++p)
+    if (pairs[p].second == n - 1) families[2].known_upper[p] = last_column[pairs[p].first];
   const double eigen_floor = RotationalEnergyFloor(robot);
-  if (eigen_floor > 0.0) {
-    families[2].known_upper.assign(families[2].programs.size(), std::numeric_limits<double>::infinity());
-    families[2].known_upper.back() = -eigen_floor;
-  }
+  if (eigen_floor > 0.0) families[2].known_upper.back() = -eigen_floor;
   families[3].name = "coriolis";
   families[3].objectives = MakeCoriolisObjectives(robot);
   families[3].programs.push_back({{ProgramKind::kCoriolisNorm}});
@@ -586,7 +589,12 @@ JointSpaceBounds ComputeJointSpaceBounds(const RobotModel<double>& robot, const 
   out.inertia_abs_max.assign(n, std::vector<Enclosure>(n));
   for (size_t p = 0; p < pairs.size(); ++p) {
     const auto [i, j] = pairs[p];
-    out.inertia_abs_max[i][j] = out.inertia_abs_max[j][i] = FromSearch(m, static_cast<int>(p), m_method, false);
+    const double cap = j == n - 1 ? last_column[i] : std::numeric_limits<double>::infinity();
+    const std::string capped =
+        std::isfinite(cap) ? "; upper side at most the last link's closed form ‖I_O a‖ + m‖a × c‖ d_i = " + Number(cap) +
+                                 " (only link n moves with joint n; Cauchy–Schwarz, d_i a bound on the distance to axis i)"
+                           : "";
+    out.inertia_abs_max[i][j] = out.inertia_abs_max[j][i] = FromSearch(m, static_cast<int>(p), m_method + capped, false);
   }
   for (int i = 0; i < n; ++i)
     out.inertia_row_sum.push_back(SumOfExtremes(out.inertia_abs_max[i],
