@@ -4,6 +4,7 @@
 #include "analysis/joint_space_bounds.h"
 #include "analysis/bound_objectives.h"
 #include "analysis/interval_matrix.h"
+#include "analysis/rotational_energy_floor.h"
 
 #include <cmath>
 #include <random>
@@ -280,6 +281,29 @@ TEST(JointSpaceBounds, CatalogRobotsAreSoundAndAttainedOnDenseSamples) {
       options.screening_points = 32;
     }
     ExpectSoundAndAttained(robot, options, robot.dof() > 2 ? 300 : 20000);
+  }
+}
+
+// iiwa14 within a second: the closed forms give what the interval search cannot there. The
+// rotational-energy floor is the sound side of min λ_min (the search alone stays below 0), and
+// the last link's cap closes the last column of M (after 60 s the search alone left max|M_17|
+// at [0.001, 0.002]).
+TEST(JointSpaceBounds, Iiwa14TakesTheClosedFormsWhereTheSearchFallsShort) {
+  const RobotModel<double> robot = models::LoadRobot("iiwa14");
+  BoundsOptions options;
+  options.time_limit = 1.0;
+  options.starts = 1;
+  options.screening_points = 32;
+  const JointSpaceBounds b = ComputeJointSpaceBounds(robot, models::DefaultJointBox(robot), options);
+  EXPECT_GE(b.inertia_eigen_min.lower, RotationalEnergyFloor(robot));
+  EXPECT_GT(b.inertia_eigen_min.lower, 0.0);
+  EXPECT_LE(b.inertia_eigen_min.lower, b.inertia_eigen_min.upper);
+  EXPECT_THAT(b.inertia_eigen_min.method, HasSubstr("rotational-energy floor"));
+  for (int i = 0; i < 7; ++i) {
+    const Enclosure& e = b.inertia_abs_max[i][6];
+    EXPECT_LE(e.upper, 0.001 * (1.0 + 1e-12)) << i;
+    EXPECT_LE(e.gap, 1e-3) << i;
+    EXPECT_THAT(e.method, HasSubstr("last link's closed form")) << i;
   }
 }
 

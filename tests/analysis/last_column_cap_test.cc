@@ -1,7 +1,7 @@
 // Tests of analysis/last_column_cap.h: never below |M_{i,n}(q)| on sampled configurations of
 // random chains (revolute and prismatic, centres of mass off the axes) and of the catalog; exact
-// for iiwa14, whose flange has its centre of mass on its axis; +∞ where it gives no bound; and
-// taken by the joint-space bounds as the upper side of iiwa14's last column.
+// for iiwa14, whose flange has its centre of mass on its axis; +∞ where it gives no bound. That
+// the joint-space bounds take it as iiwa14's last column is tested in joint_space_bounds_test.cc.
 
 #include "analysis/last_column_cap.h"
 
@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/joint_space_bounds.h"
 #include "models/catalog.h"
 #include "models/inertia.h"
 #include "tests/support/test_robots.h"
@@ -76,23 +75,6 @@ TEST(LastColumnCap, IsInfiniteForAPrismaticLastJoint) {
   std::mt19937 rng(4);
   const RobotModel<double> robot = testing::RandomChain(3, rng, 2);
   for (const double cap : LastColumnCaps(robot)) EXPECT_TRUE(std::isinf(cap));
-}
-
-// After 60 s the interval search alone left max|M_17| at [0.001, 0.002]: the cap closes the
-// last column within a second.
-TEST(LastColumnCap, ClosesIiwa14sLastColumnInTheJointSpaceBounds) {
-  const RobotModel<double> robot = models::LoadRobot("iiwa14");
-  BoundsOptions options;
-  options.time_limit = 1.0;
-  options.starts = 1;
-  options.screening_points = 32;
-  const JointSpaceBounds b = ComputeJointSpaceBounds(robot, models::DefaultJointBox(robot), options);
-  for (int i = 0; i < 7; ++i) {
-    const Enclosure& e = b.inertia_abs_max[i][6];
-    EXPECT_LE(e.upper, 0.001 * (1.0 + 1e-12)) << i;
-    EXPECT_LE(e.gap, 1e-3) << i;
-    EXPECT_NE(e.method.find("last link's closed form"), std::string::npos) << i;
-  }
 }
 
 }  // namespace

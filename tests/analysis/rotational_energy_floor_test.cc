@@ -1,7 +1,7 @@
 // Tests of analysis/rotational_energy_floor.h: exact where the derivation's inequalities are
 // equalities, never above λ_min(M(q)) on sampled configurations of random chains and of the
-// catalog, 0 where it gives no bound, and taken by the joint-space bounds as the sound side of
-// min λ_min (iiwa14's, which the interval search alone leaves below 0).
+// catalog, 0 where it gives no bound. That the joint-space bounds take it as the sound side of
+// iiwa14's min λ_min is tested in joint_space_bounds_test.cc.
 
 #include "analysis/rotational_energy_floor.h"
 
@@ -10,7 +10,6 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "analysis/joint_space_bounds.h"
 #include "models/catalog.h"
 #include "models/inertia.h"
 #include "tests/support/test_robots.h"
@@ -47,11 +46,11 @@ TEST(RotationalEnergyFloor, IsExactForMasslessIsotropicLinksAboutParallelAxes) {
   const int n = static_cast<int>(mu.size());
   for (int k = 0; k < n; ++k) {
     models::Joint<double> joint;
-    joint.name = "j" + std::to_string(k);
+    joint.name = std::string("j").append(std::to_string(k));
     joint.axis = Eigen::Vector3d::UnitZ();
     joint.p_PJ = Eigen::Vector3d(0.3, -0.1, 0.2);
     robot.joints.push_back(joint);
-    robot.links.push_back({"l" + std::to_string(k), 0.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * mu[k]});
+    robot.links.push_back({std::string("l").append(std::to_string(k)), 0.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * mu[k]});
   }
   robot = models::Validated(robot);
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
@@ -97,19 +96,6 @@ TEST(RotationalEnergyFloor, IsZeroWhereItGivesNoBound) {
   std::mt19937 rng(2);
   EXPECT_EQ(RotationalEnergyFloor(testing::RandomChain(3, rng, 1)), 0.0);  // a prismatic joint
   EXPECT_EQ(RotationalEnergyFloor(models::LoadRobot("pendulum")), 0.0);   // a point mass
-}
-
-TEST(RotationalEnergyFloor, IsTheSoundSideOfIiwa14sSmallestEigenvalue) {
-  const RobotModel<double> robot = models::LoadRobot("iiwa14");
-  BoundsOptions options;
-  options.time_limit = 1.0;
-  options.starts = 1;
-  options.screening_points = 32;
-  const JointSpaceBounds b = ComputeJointSpaceBounds(robot, models::DefaultJointBox(robot), options);
-  EXPECT_GE(b.inertia_eigen_min.lower, RotationalEnergyFloor(robot));
-  EXPECT_GT(b.inertia_eigen_min.lower, 0.0);
-  EXPECT_LE(b.inertia_eigen_min.lower, b.inertia_eigen_min.upper);
-  EXPECT_NE(b.inertia_eigen_min.method.find("rotational-energy floor"), std::string::npos);
 }
 
 }  // namespace

@@ -13,23 +13,37 @@
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "proofs/certificate.h"
-#include "proofs/pd_family_proposition.h"
 
 namespace robocert::proofs {
 namespace {
 
-TEST(Falsification, MezaResultDoesNotDependOnTheThreadCount) {
-  const analysis::Config config = analysis::LoadConfig("examples/meza-fuzzy-pid.yaml");
+// A config's theorem checked as `certify` does, and for a Meza law that holds its region.
+struct CheckedConfig {
+  analysis::Config config;
+  ControllerTheorem theorem;
+  MezaRegion region;
+};
+
+CheckedConfig Check(const std::string& path) {
+  CheckedConfig c{analysis::LoadConfig(path), {}, {}};
   analysis::BoundsOptions bounds_options;
-  bounds_options.rel_gap = config.certify.rel_gap;
+  bounds_options.rel_gap = c.config.certify.rel_gap;
   const auto bounds = analysis::CachedJointSpaceBounds(
-      config.robot, models::DefaultJointBox(config.robot), bounds_options);
-  const ControllerTheorem theorem =
-      CheckControllerTheorem(config.controller, config.robot, bounds);
-  ASSERT_EQ(theorem.status, Status::kHolds);
-  const MezaRegion region = ComputeMezaRegion(*theorem.meza_law, *theorem.meza, bounds,
-                                              config.robot, config.task.setpoints);
-  ASSERT_TRUE(region.valid);
+      c.config.robot, models::DefaultJointBox(c.config.robot), bounds_options);
+  c.theorem = CheckControllerTheorem(c.config.controller, c.config.robot, bounds);
+  if (c.theorem.status == Status::kHolds && c.theorem.meza_law)
+    c.region = ComputeMezaRegion(*c.theorem.meza_law, *c.theorem.meza, bounds, c.config.robot,
+                                 c.config.task.setpoints);
+  return c;
+}
+
+TEST(Falsification, MezaResultDoesNotDependOnTheThreadCount) {
+  const CheckedConfig c = Check("examples/meza-fuzzy-pid.yaml");
+  ASSERT_EQ(c.theorem.status, Status::kHolds);
+  ASSERT_TRUE(c.region.valid);
+  const analysis::Config& config = c.config;
+  const ControllerTheorem& theorem = c.theorem;
+  const MezaRegion& region = c.region;
   FalsificationOptions options;
   options.samples = 32;
   options.vdot_samples = 512;
@@ -54,28 +68,8 @@ TEST(Falsification, MezaResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.counterexample.has_value(), two.counterexample.has_value());
 }
 
-// The theorem, region and bounds of a Meza config, checked as `certify` does.
-struct MezaCase {
-  analysis::Config config;
-  ControllerTheorem theorem;
-  MezaRegion region;
-};
-
-MezaCase LoadMeza(const std::string& path) {
-  MezaCase m{analysis::LoadConfig(path), {}, {}};
-  analysis::BoundsOptions bounds_options;
-  bounds_options.rel_gap = m.config.certify.rel_gap;
-  const auto bounds = analysis::CachedJointSpaceBounds(
-      m.config.robot, models::DefaultJointBox(m.config.robot), bounds_options);
-  m.theorem = CheckControllerTheorem(m.config.controller, m.config.robot, bounds);
-  if (m.theorem.status == Status::kHolds)
-    m.region = ComputeMezaRegion(*m.theorem.meza_law, *m.theorem.meza, bounds, m.config.robot,
-                                 m.config.task.setpoints);
-  return m;
-}
-
 TEST(Falsification, MezaReportsTheSlowestDecayOfV) {
-  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  const CheckedConfig m = Check("examples/meza-classical-pid.yaml");
   ASSERT_EQ(m.theorem.status, Status::kHolds);
   ASSERT_TRUE(m.region.valid);
   FalsificationOptions options;
@@ -94,7 +88,7 @@ TEST(Falsification, MezaReportsTheSlowestDecayOfV) {
 // integral mode decays slowly): asking for 0.01 must end in "not converged" at that start, with
 // the value V(T)/V(0), not ‖x(T)‖/‖x(0)‖ (of the order of its square root).
 TEST(Falsification, MezaRatioBelowTheSlowestDecayIsNotConverged) {
-  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  const CheckedConfig m = Check("examples/meza-classical-pid.yaml");
   ASSERT_TRUE(m.region.valid);
   FalsificationOptions options;
   options.samples = 32;
@@ -113,7 +107,7 @@ TEST(Falsification, MezaRatioBelowTheSlowestDecayIsNotConverged) {
 // The simulated PID lost its damping (K_d = 0) while V is the one of the certified gains: V must
 // rise (it does within the first stretch), and the run is reported with the start that shows it.
 TEST(Falsification, MezaFindsThePidThatLostItsDamping) {
-  const MezaCase m = LoadMeza("examples/meza-classical-pid.yaml");
+  const CheckedConfig m = Check("examples/meza-classical-pid.yaml");
   ASSERT_TRUE(m.region.valid);
   controllers::ControllerSpec undamped = m.config.controller;
   std::get<controllers::PidParameters>(undamped.parameters).Kd.setZero();
@@ -132,12 +126,9 @@ TEST(Falsification, MezaFindsThePidThatLostItsDamping) {
 // the controller accepts is > 0): V = ½q̇ᵀMq̇ + U is conserved to the integrator's accuracy, so
 // no start converges.
 TEST(Falsification, PdFamilyFindsTheLoopWithoutDamping) {
-  const analysis::Config config = analysis::LoadConfig("examples/pd-gravity.yaml");
-  analysis::BoundsOptions bounds_options;
-  bounds_options.rel_gap = config.certify.rel_gap;
-  const auto bounds = analysis::CachedJointSpaceBounds(
-      config.robot, models::DefaultJointBox(config.robot), bounds_options);
-  const ControllerTheorem theorem = CheckControllerTheorem(config.controller, config.robot, bounds);
+  const CheckedConfig c = Check("examples/pd-gravity.yaml");
+  const analysis::Config& config = c.config;
+  const ControllerTheorem& theorem = c.theorem;
   ASSERT_EQ(theorem.status, Status::kHolds);
   FalsificationOptions options;
   options.samples = 4;
