@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -79,31 +82,24 @@ TEST(Catalog, LoadRobotRejectsANameThatIsNeitherRobotNorFile) {
   }
 }
 
-TEST(Catalog, LoadRobotNamesAMissingFile) {
-  for (const char* path : {"/nonexistent/arm.yaml", "/nonexistent/arm.yml", "/nonexistent/arm.urdf"}) {
-    try {
-      LoadRobot(path);
-      FAIL() << path;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.file(), path);
-      EXPECT_THAT(e.what(), HasSubstr("got no such file"));
-    }
-  }
-}
-
-// An ifstream opens a directory and reads nothing: the error must say "a directory", not that
-// the document is empty.
-TEST(Catalog, LoadRobotNamesADirectory) {
+// A missing path, and a directory (an ifstream opens one and reads nothing, which the parsers
+// would call an empty document): the error names the path and says which.
+TEST(Catalog, LoadRobotNamesAMissingFileAndADirectory) {
   const std::filesystem::path temp = std::filesystem::temp_directory_path();
-  for (const std::string& path : {(temp / "robocert-dir.urdf").string(),
-                                 (temp / "robocert-dir.yaml").string()}) {
-    std::filesystem::create_directories(path);
+  std::vector<std::pair<std::string, std::string>> cases;
+  for (const char* path : {"/nonexistent/arm.yaml", "/nonexistent/arm.yml", "/nonexistent/arm.urdf"})
+    cases.emplace_back(path, "got no such file");
+  for (const char* name : {"robocert-dir.urdf", "robocert-dir.yaml"}) {
+    std::filesystem::create_directories(temp / name);
+    cases.emplace_back((temp / name).string(), "got a directory");
+  }
+  for (const auto& [path, what] : cases) {
     try {
       LoadRobot(path);
       FAIL() << path;
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), path);
-      EXPECT_THAT(e.what(), HasSubstr("got a directory"));
+      EXPECT_THAT(e.what(), HasSubstr(what));
     }
   }
 }
