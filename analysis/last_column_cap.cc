@@ -43,12 +43,14 @@ std::vector<double> LastColumnCaps(const models::RobotModel<double>& robot) {
   // sums and products of non-negative doubles below round up (UpwardRounding).
   double distance = 0.0;
   for (int i = n - 1; i >= 0; --i) {
+    // ‖a_i‖, 1 only to 1e-9 (models::Validated): Cauchy–Schwarz takes it as it is.
+    const double axis_norm = NormUpper(Enclose(robot.joints[i].axis));
     if (robot.joints[i].type == models::JointType::kPrismatic) {
-      caps[i] = mu_norm;
+      caps[i] = axis_norm * mu_norm;
     } else if (mu_norm == 0.0) {
-      caps[i] = h_norm;
+      caps[i] = axis_norm * h_norm;
     } else if (std::isfinite(distance)) {
-      caps[i] = h_norm + mu_norm * distance;
+      caps[i] = axis_norm * (h_norm + mu_norm * distance);
     }
     distance += NormUpper(Enclose(robot.joints[i].p_PJ));
     if (robot.joints[i].type == models::JointType::kPrismatic) distance += Stroke(robot.joints[i]);

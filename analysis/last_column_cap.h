@@ -20,7 +20,8 @@
 
 namespace robocert::analysis {
 
-/// The caps above, rounded up [kg·m², kg·m or kg], one per joint i = 0…n−1 (the column's upper
+/// The caps above, times ‖a_i‖ (a unit vector only to 1e-9), rounded up [kg·m² for a revolute
+/// joint i, kg·m for a prismatic one], one per joint i = 0…n−1 (the column's upper
 /// triangle); +∞ where there is none: a prismatic last joint, or a prismatic joint without a
 /// finite stroke between i and L while u ≠ 0.
 std::vector<double> LastColumnCaps(const models::RobotModel<double>& robot);
