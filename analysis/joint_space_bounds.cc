@@ -12,8 +12,8 @@
 #include "analysis/extremum_programs.h"
 #include "analysis/interval_branch_and_bound.h"
 #include "analysis/ipopt_extremum.h"
-#include "analysis/low_discrepancy.h"
 #include "analysis/last_column_cap.h"
+#include "analysis/low_discrepancy.h"
 #include "analysis/rotational_energy_floor.h"
 #include "models/input_error.h"
 

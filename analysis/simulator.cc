@@ -412,28 +412,25 @@ models::RobotModel<double> PlantModel(const models::RobotModel<double>& robot,
 
 std::string ValidateLength(double duration, const SimulatorOptions& options,
                            const std::string& field) {
+  // Sampled: a step every control period and a trace sample every trace_stride steps.
+  const bool sampled = options.control_period > 0.0;
+  const double spacing = sampled ? options.control_period : options.output_period;
+  const double periods = sampled ? duration / options.control_period : 0.0;
+  const double samples =
+      (sampled ? periods / std::max(1, options.trace_stride) : duration / spacing) + 1.0;
+  const std::string key = sampled ? "control_period" : "output_period";
   std::ostringstream out;
-  out << field << " = " << duration << ": ";
-  if (options.control_period > 0.0) {
-    const double periods = duration / options.control_period;
-    const double samples = periods / std::max(1, options.trace_stride) + 1.0;
-    if (periods > kMaxControlPeriods) {
-      out << "at most " << static_cast<long>(kMaxControlPeriods) << " control periods of "
-          << options.control_period << " s (simulation.control_period)";
-      return out.str();
-    }
-    if (samples > kMaxTraceSamples) {
-      out << "at most " << static_cast<long>(kMaxTraceSamples)
-          << " trace samples, one a control period of "
-          << options.control_period << " s (simulation.control_period)";
-      return out.str();
-    }
-  } else if (duration / options.output_period + 1.0 > kMaxTraceSamples) {
-    out << "at most " << static_cast<long>(kMaxTraceSamples) << " trace samples, one every "
-        << options.output_period << " s (raise simulation.output_period)";
-    return out.str();
+  out << field << " = " << duration << ": at most ";
+  if (periods > kMaxControlPeriods) {
+    out << static_cast<long>(kMaxControlPeriods) << " control periods of " << spacing
+        << " s (simulation.control_period)";
+  } else if (samples > kMaxTraceSamples) {
+    out << static_cast<long>(kMaxTraceSamples) << " trace samples, one every " << spacing
+        << " s (raise simulation." << key << ")";
+  } else {
+    return "";
   }
-  return "";
+  return out.str();
 }
 
 SimulationTrace Simulate(const models::RobotModel<double>& robot,

@@ -228,9 +228,8 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       simulation.integrator = analysis::Integrator::kRk4;
       if (simulation.control_period > 0.0) simulation.rk4_step = simulation.control_period;
     }
-    if (const std::string m = analysis::ValidateLength(basin_options, simulation, "--horizon");
-        !m.empty())
-      controllers::ThrowIfInvalid(m, "command line");
+    controllers::ThrowIfInvalid(analysis::ValidateLength(basin_options, simulation, "--horizon"),
+                                "command line");
     const Eigen::VectorXd& q_d = config.task.setpoints.front();
     const proofs::SliceStart slice_start = options->start == "omega-zero"
                                                ? proofs::SliceStart::kOmegaZero

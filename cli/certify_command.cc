@@ -15,8 +15,8 @@
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/arguments.h"
-#include "controllers/yaml_values.h"
 #include "cli/commands.h"
+#include "controllers/yaml_values.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
 #include "reports/certify_report.h"
@@ -134,10 +134,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     if (!options->report.empty()) {
       analysis::BasinOptions basin;
       basin.horizon = report_options.basin_horizon;
-      if (const std::string m =
-              analysis::ValidateLength(basin, config.simulation, "--report-horizon");
-          !m.empty())
-        controllers::ThrowIfInvalid(m, "command line");
+      controllers::ThrowIfInvalid(
+          analysis::ValidateLength(basin, config.simulation, "--report-horizon"), "command line");
     }
     analysis::BoundsOptions bounds_options;
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
