@@ -1,6 +1,8 @@
 #include "proofs/obligation.h"
 
 #include <cfenv>
+#include <cmath>
+#include <limits>
 
 namespace robocert::proofs {
 
@@ -14,6 +16,23 @@ std::string ToString(Status status) {
       return "inconclusive";
   }
   return "inconclusive";
+}
+
+std::string ToString(Kind kind) {
+  return kind == Kind::kHypothesis ? "hypothesis" : "inequality";
+}
+
+Obligation DecideHypothesis(Obligation obligation, bool holds) {
+  constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+  obligation.kind = Kind::kHypothesis;
+  obligation.lhs = obligation.rhs = {kAbsent, kAbsent};
+  obligation.margin = kAbsent;
+  obligation.status = holds ? Status::kHolds : Status::kFails;
+  return obligation;
+}
+
+bool HasMargin(const Obligation& obligation) {
+  return obligation.kind == Kind::kInequality && !std::isnan(obligation.margin);
 }
 
 Obligation Decide(Obligation obligation) {

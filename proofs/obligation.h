@@ -17,6 +17,17 @@ enum class Status {
 /// "holds", "fails" or "inconclusive".
 std::string ToString(Status status);
 
+/// What an obligation is: a numeric comparison with a margin, or a yes/no hypothesis of the
+/// theorem (exact gravity compensation, Lipschitz gains, an actuator without limit), which has
+/// a status and a reason but no margin.
+enum class Kind {
+  kInequality,  ///< lhs > rhs, decided on enclosures; `margin` is meaningful
+  kHypothesis,  ///< true or false by construction; `lhs`, `rhs` and `margin` are NaN (absent)
+};
+
+/// "inequality" or "hypothesis".
+std::string ToString(Kind kind);
+
 /// A closed range [lower, upper] known to contain a quantity (an exact number has lower = upper).
 struct Range {
   double lower{0.0};
@@ -26,6 +37,7 @@ struct Range {
 /// An evaluated obligation "lhs > rhs" (every obligation is put in this form).
 struct Obligation {
   std::string id;         ///< e.g. "meza.condition_10"
+  Kind kind{Kind::kInequality};
   std::string equation;   ///< the paper's label, e.g. "(10)"
   int joint{-1};          ///< 0-based joint for per-joint conditions, −1 otherwise
   std::string reading;    ///< "sound" or "literal" where the paper is ambiguous, else empty
@@ -38,6 +50,13 @@ struct Obligation {
   std::vector<std::string> uses;  ///< names of the bounds it used
   std::string message;            ///< why, in a sentence, when it does not hold
 };
+
+/// A hypothesis that holds or fails by construction: `kind` kHypothesis, `status` from
+/// `holds`, and lhs, rhs and margin NaN (printed as absent, null in JSON).
+Obligation DecideHypothesis(Obligation obligation, bool holds);
+
+/// Whether `margin` means something: an inequality whose margin is a number (not NaN).
+bool HasMargin(const Obligation& obligation);
 
 /// Evaluates lhs > rhs soundly: holds when lhs.lower > rhs.upper, fails when lhs.upper ≤
 /// rhs.lower, inconclusive otherwise. Fills `status` and `margin` of `obligation`.
