@@ -35,10 +35,10 @@ void BM_CertifyMezaCold(benchmark::State& state) {
   analysis::CacheOptions bypass;
   bypass.read = bypass.write = false;
   for (auto _ : state) {
-    const auto bounds = analysis::CachedJointSpaceBounds(
-        config.robot, models::DefaultJointBox(config.robot), BoundsOptionsOf(config), bypass);
-    const proofs::Certificate c = proofs::Certify(config, bounds);
-    benchmark::DoNotOptimize(c.verdict);
+    const proofs::Certification run = proofs::CertifyConfig(config, [&](const models::JointBox& box) {
+      return analysis::CachedJointSpaceBounds(config.robot, box, BoundsOptionsOf(config), bypass);
+    });
+    benchmark::DoNotOptimize(run.certificate.verdict);
   }
 }
 BENCHMARK(BM_CertifyMezaCold)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
@@ -49,15 +49,15 @@ void CertifyWarm(benchmark::State& state, int threads, bool full_horizon) {
   if (full_horizon) config.certify.first_horizon = config.certify.horizon;
   analysis::CacheOptions cache;
   cache.directory = std::filesystem::temp_directory_path() / "robocert_certify_bench_cache";
-  analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                   BoundsOptionsOf(config), cache);  // fill the cache
+  const proofs::BoundsProvider cached = [&](const models::JointBox& box) {
+    return analysis::CachedJointSpaceBounds(config.robot, box, BoundsOptionsOf(config), cache);
+  };
+  cached(proofs::CertifyBoundsBox(config));  // fill the cache
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   for (auto _ : state) {
     arena.execute([&] {
-      const auto bounds = analysis::CachedJointSpaceBounds(
-          config.robot, models::DefaultJointBox(config.robot), BoundsOptionsOf(config), cache);
-      const proofs::Certificate c = proofs::Certify(config, bounds);
-      benchmark::DoNotOptimize(c.verdict);
+      const proofs::Certification run = proofs::CertifyConfig(config, cached);
+      benchmark::DoNotOptimize(run.certificate.verdict);
     });
   }
 }

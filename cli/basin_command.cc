@@ -73,18 +73,16 @@ std::optional<proofs::CertifiedSlice> CertifiedSliceFor(const analysis::Config& 
   bounds_options.time_limit = config.certify.time_limit;
   analysis::CacheOptions cache;
   cache.read = cache.write = use_cache;
-  std::optional<analysis::JointSpaceBounds> bounds;
-  try {
-    bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                              bounds_options, cache);
-  } catch (const std::exception& e) {
-    *why = std::string("the joint-space bounds could not be computed: ") + e.what();
+  const proofs::Certification run = proofs::CertifyConfig(config, [&](const models::JointBox& box) {
+    return analysis::CachedJointSpaceBounds(config.robot, box, bounds_options, cache);
+  });
+  if (!run.bounds) {
+    *why = run.certificate.reason;
     return std::nullopt;
   }
-  const proofs::Certificate certificate = proofs::Certify(config, *bounds);
-  *verdict = proofs::ToString(certificate.verdict);
-  return proofs::MakeCertifiedSlice(certificate, config, *bounds, basin.joint_i, basin.joint_j,
-                                    0, start, saturation);
+  *verdict = proofs::ToString(run.certificate.verdict);
+  return proofs::MakeCertifiedSlice(run.certificate, config, *run.bounds, basin.joint_i,
+                                    basin.joint_j, 0, start, saturation);
 }
 
 nlohmann::json CertifiedJson(const proofs::CertifiedSlice& slice,
@@ -99,6 +97,7 @@ nlohmann::json CertifiedJson(const proofs::CertifiedSlice& slice,
           {"start", proofs::ToString(slice.start)},
           {"global", slice.global},
           {"empty", slice.empty},
+          {"inside_bounds_box", slice.inside_bounds_box},
           {"radius", std::isfinite(slice.radius) ? nlohmann::json(slice.radius)
                                                  : nlohmann::json(nullptr)},
           {"method", slice.method},

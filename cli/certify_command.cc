@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/basin.h"
 #include "analysis/bounds_cache.h"
@@ -29,6 +30,14 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
+// ", margin X" for an inequality; nothing for a hypothesis, which has no margin.
+std::string MarginText(const proofs::Obligation& o) {
+  if (!proofs::HasMargin(o)) return "";
+  std::ostringstream out;
+  out << ", margin " << o.margin;
+  return out.str();
+}
+
 void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
   std::string verdict = proofs::ToString(c.verdict);
   for (char& ch : verdict) ch = static_cast<char>(std::toupper(ch));
@@ -37,8 +46,9 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
   int holds = 0, total = 0;
   for (const auto& o : c.theorem.obligations) {
     if (!o.decides) {
-      if (o.status != proofs::Status::kHolds) out << "  note: " << o.id << " joint " << o.joint + 1
-                                                  << ": " << o.message << " (margin " << o.margin << ")\n";
+      if (o.status != proofs::Status::kHolds)
+        out << "  note: " << o.id << " joint " << o.joint + 1 << ": " << o.message
+            << (proofs::HasMargin(o) ? " (" + MarginText(o).substr(2) + ")" : "") << "\n";
       continue;
     }
     ++total;
@@ -47,11 +57,17 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
     } else {
       out << "  " << proofs::ToString(o.status) << ": " << o.id << " " << o.equation
           << (o.joint >= 0 ? " joint " + std::to_string(o.joint + 1) : "")
-          << (o.reading.empty() ? "" : " (" + o.reading + ")") << ", margin " << o.margin << "\n";
+          << (o.reading.empty() ? "" : " (" + o.reading + ")") << MarginText(o)
+          << (o.kind == proofs::Kind::kHypothesis ? ": " + o.message : "") << "\n";
     }
   }
   out << "obligations: " << holds << "/" << total << " hold\n";
-  if (const auto& m = c.theorem.meza) {
+  if (const auto& m = c.theorem.meza; m && m->alpha_sound.empty()) {
+    out << "alpha: no feasible α: the sound interval (" << m->alpha_sound.lower << ", "
+        << m->alpha_sound.upper << ") 1/s is empty"
+        << (m->alpha_choice == "given" ? "; the given α = " : "; evaluated at α = ") << m->alpha
+        << "\n";
+  } else if (m) {
     out << "alpha: sound (" << m->alpha_sound.lower << ", " << m->alpha_sound.upper << ") 1/s, literal ("
         << m->alpha_literal.lower << ", " << m->alpha_literal.upper << "); chosen " << m->alpha << " ("
         << m->alpha_choice << ")\n";
@@ -62,6 +78,9 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
         << ", initial error per joint (deg):";
     for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i) out << " " << r->q_tilde_axis[i] * kDeg;
     out << ", all joints at once " << r->q_tilde_cube * kDeg << " deg\n";
+    out << "ball D: radius " << r->eta << " (set by " << r->eta_limited_by << "; η of (14) "
+        << r->eta_theorem << "), inside the box of the bounds: "
+        << (r->inside_bounds_box ? "yes" : "no") << "\n";
   }
   if (const auto& f = c.falsification)
     out << "falsification: " << f->converged << "/" << f->samples << " starts converged, "
@@ -143,18 +162,14 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     bounds_options.threads = options->threads;
     if (const std::string m = analysis::Validate(bounds_options); !m.empty())
       throw InputError("command line", m.substr(0, m.find(' ')), m);
-    std::optional<analysis::JointSpaceBounds> bounds;
-    proofs::Certificate certificate;
-    try {
-      analysis::CacheOptions cache;
-      cache.read = cache.write = !options->no_cache;
-      bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                                bounds_options, cache);
-    } catch (const std::exception& e) {  // a robot the bounds cannot handle: no verdict
-      certificate.verdict = proofs::Verdict::kInconclusive;
-      certificate.reason = std::string("the joint-space bounds could not be computed: ") + e.what();
-    }
-    if (bounds) certificate = proofs::Certify(config, *bounds);
+    analysis::CacheOptions cache;
+    cache.read = cache.write = !options->no_cache;
+    const proofs::Certification run =
+        proofs::CertifyConfig(config, [&](const models::JointBox& box) {
+          return analysis::CachedJointSpaceBounds(config.robot, box, bounds_options, cache);
+        });
+    const std::optional<analysis::JointSpaceBounds>& bounds = run.bounds;
+    const proofs::Certificate& certificate = run.certificate;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     PrintSummary(certificate, std::cout);

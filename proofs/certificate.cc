@@ -1,5 +1,8 @@
 #include "proofs/certificate.h"
 
+#include "models/reachable_box.h"
+#include "proofs/equilibrium_torque.h"
+
 namespace robocert::proofs {
 namespace {
 
@@ -34,6 +37,8 @@ std::string ToString(Verdict verdict) {
 
 Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds) {
   Certificate certificate;
+  certificate.bounds_box = bounds.box;
+  certificate.bounds_every_position = models::CoversEveryPosition(config.robot, bounds.box);
   TheoremOptions theorem_options;
   theorem_options.alpha = config.certify.alpha;
   theorem_options.kv_rho_share = config.certify.kv_rho_share;
@@ -44,6 +49,10 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
     certificate.reason = theorem.message;
     return certificate;
   }
+  for (Obligation& o : EquilibriumTorqueObligations(theorem, config.robot, config.task.setpoints,
+                                                    bounds))
+    certificate.theorem.obligations.push_back(std::move(o));
+  certificate.theorem.status = Combine(theorem.obligations);
   if (const Obligation* o = FirstNotHolding(theorem.obligations, Status::kFails)) {
     certificate.verdict = Verdict::kRejected;
     certificate.reason = Describe(*o) + " fails" + (o->message.empty() ? "" : ": " + o->message);
@@ -87,6 +96,39 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
                        std::to_string(certificate.falsification->samples) +
                        " sampled starts converged with V non-increasing";
   return certificate;
+}
+
+}  // namespace robocert::proofs
+
+namespace robocert::proofs {
+namespace {
+
+// The PD family's statements are global; Meza et al.'s Proposition 1 is local.
+bool StatesGlobally(const controllers::ControllerSpec& spec) {
+  return std::holds_alternative<controllers::PdParameters>(spec.parameters) ||
+         std::holds_alternative<controllers::ReyesParameters>(spec.parameters);
+}
+
+}  // namespace
+
+models::JointBox CertifyBoundsBox(const analysis::Config& config) {
+  const models::JointBox limits = models::DefaultJointBox(config.robot);
+  if (!StatesGlobally(config.controller) || models::CoversEveryPosition(config.robot, limits))
+    return limits;
+  return models::PeriodJointBox(config.robot).value_or(limits);
+}
+
+Certification CertifyConfig(const analysis::Config& config, const BoundsProvider& provider) {
+  Certification run;
+  try {
+    run.bounds = provider(CertifyBoundsBox(config));
+  } catch (const std::exception& e) {  // a robot the bounds cannot handle: no verdict
+    run.certificate.verdict = Verdict::kInconclusive;
+    run.certificate.reason = std::string("the joint-space bounds could not be computed: ") + e.what();
+    return run;
+  }
+  run.certificate = Certify(config, *run.bounds);
+  return run;
 }
 
 }  // namespace robocert::proofs

@@ -3,12 +3,14 @@
 /// The certification pipeline of `robocert certify` (issue 5): the theorem for the controller,
 /// its obligations, the domain of attraction and the falsification, combined into one verdict.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
+#include "models/robot_model.h"
 #include "proofs/controller_theorems.h"
 #include "proofs/falsification.h"
 #include "proofs/meza_region.h"
@@ -32,10 +34,39 @@ struct Certificate {
   std::optional<MezaRegion> region;  ///< Meza only, when the obligations hold
   std::optional<FalsificationResult> falsification;
   std::string reason;  ///< one sentence: why this verdict
+  /// The box the bounds of the certificate hold on [rad or m]: the joint limits for a local
+  /// theorem (its regions are checked to lie inside), every reachable position for a global one.
+  models::JointBox bounds_box;
+  /// The box holds every position the state can reach (one period of each revolute joint), so
+  /// global statements may rest on its bounds.
+  bool bounds_every_position{false};
 };
 
-/// Runs the pipeline on a parsed config with bounds over the box the robot moves in. The task's
-/// set-points are the regulation problems (each step its own).
+/// Runs the pipeline on a parsed config with `bounds`. The task's set-points are the regulation
+/// problems (each step its own). Local statements (Meza's D and Ω_c) are confined to the box of
+/// the bounds; global ones (the PD family) are inconclusive unless that box holds every
+/// reachable position (models/reachable_box.h).
 Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds);
+
+/// Joint-space bounds over a box, e.g. analysis::CachedJointSpaceBounds with the run's options.
+using BoundsProvider = std::function<analysis::JointSpaceBounds(const models::JointBox& box)>;
+
+/// The box whose bounds the theorem of `config` needs. A global theorem (the PD family: unique
+/// equilibrium, global asymptotic stability, steady-state and torque bounds) needs every
+/// reachable position: the joint limits when they already cover one period of every revolute
+/// joint, else models::PeriodJointBox. A local one (Meza et al.) uses the joint limits
+/// (models::DefaultJointBox), and so does a global one when a prismatic joint leaves no box.
+models::JointBox CertifyBoundsBox(const analysis::Config& config);
+
+/// A certify run: the bounds it rests on and the certificate.
+struct Certification {
+  std::optional<analysis::JointSpaceBounds> bounds;  ///< empty when they could not be computed
+  Certificate certificate;
+};
+
+/// The pipeline of `robocert certify`, `robocert basin` and the bench in one place: bounds over
+/// CertifyBoundsBox(config) from `provider`, then Certify. A provider that throws gives an
+/// inconclusive certificate whose reason says why.
+Certification CertifyConfig(const analysis::Config& config, const BoundsProvider& provider);
 
 }  // namespace robocert::proofs

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/reachable_box.h"
 #include "models/scalars.h"
 
 namespace robocert::proofs {
@@ -26,6 +27,7 @@ double Up(const Interval& x) { return x.upper(); }
 CertifiedSlice Empty(CertifiedSlice slice, std::string reason) {
   slice.empty = true;
   slice.global = false;
+  slice.inside_bounds_box = false;
   slice.radius = 0.0;
   slice.reason = std::move(reason);
   slice.inside = [](double, double) { return false; };
@@ -75,6 +77,15 @@ CertifiedSlice MezaSlice(CertifiedSlice slice, const Certificate& certificate,
   // a_k, b_k: guaranteed radii of Ω_c along q̃_k and ω_k alone (W̄ ≤ c there), so by W̄'s
   // diagonal form in (q̃, ω) at q̇ = 0, Σ (q̃_k/a_k)² + (ω_k/b_k)² ≤ 1 gives W̄ ≤ c.
   const Eigen::VectorXd a = region.q_tilde_axis, b = region.omega_axis;
+  const Eigen::VectorXd& q_d = config.task.setpoints[slice.step];
+  for (int k = 0; k < n; ++k) {  // Ω_c ⊂ D ∩ B by construction; checked, not assumed
+    if (models::CoversEveryPosition(config.robot.joints[k], bounds.box.lower[k], bounds.box.upper[k]))
+      continue;
+    if (!(q_d[k] - a[k] > bounds.box.lower[k] && q_d[k] + a[k] < bounds.box.upper[k]))
+      return Empty(slice, "joint " + std::to_string(k + 1) + ": the region's extent ±" + Text(a[k]) +
+                              " rad about the set-point leaves the box of the bounds");
+  }
+  slice.inside_bounds_box = region.inside_bounds_box;
   slice.method = "W̄(x) ≤ c with x = (q̃, 0, ω(0)): the upper quadratic form of V (9) on D ∩ N, "
                  "as Σ_k (q̃_k/a_k)² + (ω_k/b_k)² ≤ 1 with the guaranteed axis radii a_k of q̃_k "
                  "and b_k of ω_k (level c = " +
@@ -182,8 +193,8 @@ double PdGravityLevel(const PdFamilyLaw& law, const analysis::JointSpaceBounds& 
       const Interval r = Interval(headroom) / Interval(slope);
       level = std::min(level, -Up(Interval(-0.5) * Interval(Down(r * r))));
     }
-    const bool whole_period = robot.joints[k].IsUnlimitedRevolute() &&
-                              bounds.box.upper[k] - bounds.box.lower[k] >= 2 * M_PI;
+    const bool whole_period =
+        models::CoversEveryPosition(robot.joints[k], bounds.box.lower[k], bounds.box.upper[k]);
     if (!whole_period) {
       const double delta = std::min(q_d[k] - bounds.box.lower[k], bounds.box.upper[k] - q_d[k]);
       if (!(delta > 0.0)) {
@@ -236,8 +247,8 @@ double ShapedLevel(const PdFamilyLaw& law, const analysis::JointSpaceBounds& bou
         r = x / law.lambda[k] * (1.0 - 1e-9);
       }
     }
-    const bool whole_period = robot.joints[k].IsUnlimitedRevolute() &&
-                              bounds.box.upper[k] - bounds.box.lower[k] >= 2 * M_PI;
+    const bool whole_period =
+        models::CoversEveryPosition(robot.joints[k], bounds.box.lower[k], bounds.box.upper[k]);
     if (!whole_period)
       r = std::min({r, q_d[k] - bounds.box.lower[k], bounds.box.upper[k] - q_d[k]});
     if (!(r > 0.0)) {
@@ -265,6 +276,9 @@ CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
   for (const Obligation& o : certificate.theorem.obligations)
     if (o.id == "reyes.torque_within_limits" && o.status != Status::kHolds) never_saturates = false;
   if (!saturation || never_saturates) {
+    // Without saturation the slice rests on the theorem alone; "never saturates" on torque
+    // bounds that hold at every position (inconclusive otherwise).
+    slice.inside_bounds_box = true;
     slice.global = true;
     slice.empty = false;
     slice.radius = kInfinity;
@@ -294,6 +308,7 @@ CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
                    " J from rest: V = ½q̇ᵀMq̇ + U does not increase, and below V_r every |q̃_k| "
                    "stays where k_p|f(λq̃)| + k_v sup f + max|g| is under the limit";
     slice.reason = ideal + "; saturation never engages below V_r";
+    slice.inside_bounds_box = true;  // r_k ≤ δ_k keeps q in the box of the bounds
     slice.inside = [u, level, i, j](double x, double y) {
       return (u(i, x) + u(j, y)) * (1.0 + 1e-12) < level;
     };
@@ -320,6 +335,7 @@ CertifiedSlice PdSlice(CertifiedSlice slice, const Certificate& certificate,
                  "torque bound √(2V)(√k_p + k_v/√λ_min(M)) + max|g| is under every limit and q "
                  "stays in the box of the bounds";
   slice.reason = ideal + "; saturation never engages below V*";
+  slice.inside_bounds_box = true;  // V* ≤ ½ k_p δ² keeps q in the box of the bounds
   slice.inside = [level, kp_i, kp_j](double x, double y) {
     UpwardRounding upward;
     const Interval v = Interval(0.5) * (Interval(kp_i) * Interval(x) * Interval(x) +

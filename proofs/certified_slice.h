@@ -54,6 +54,9 @@ struct CertifiedSlice {
   bool empty{true};    ///< no point is certified (then `reason` says why)
   /// Every certified point has √(q̃_i² + q̃_j²) ≤ radius [rad]; +∞ when global, 0 when empty.
   double radius{0.0};
+  /// Every certified point, and the set its trajectories stay in, lies where the bounds it uses
+  /// hold (inside their box, or the slice uses no bound). False for an empty slice.
+  bool inside_bounds_box{false};
   std::string method;  ///< how `inside` decides, with the bounds it uses
   std::string reason;  ///< why it is empty, or what it assumes
   /// (q̃_i, q̃_j) [rad] ↦ certified. Sound: true only when proven.

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
+#include "models/reachable_box.h"
 #include "models/scalars.h"
 
 namespace robocert::proofs {
@@ -66,6 +68,46 @@ ControllerTheorem Meza(MezaLaw law, const analysis::JointSpaceBounds& bounds,
   return t;
 }
 
+// The Lipschitz constant of a tuner's gain |x| ↦ k(|x|): piecewise linear with slopes
+// (k3 − k2)/(p2 − p1) and (k2 − k1)/(p4 − p3), so +∞ (a jump) where a ramp has zero width and
+// its outputs differ.
+double TunerLipschitz(const controllers::FuzzyTunerParameters& t) {
+  const auto slope = [](double rise, double run) {
+    if (rise == 0.0) return 0.0;
+    return run > 0.0 ? std::abs(rise) / run : kInfinity;
+  };
+  return std::max(slope(t.k[2] - t.k[1], t.p[1] - t.p[0]), slope(t.k[1] - t.k[0], t.p[3] - t.p[2]));
+}
+
+std::string Text(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+// The proof of Proposition 1 differentiates V along solutions of (7): the gains must be
+// Lipschitz (continuous, piecewise linear), else solutions need not exist or be unique where
+// a gain jumps, and V̇ is undefined there. A hypothesis per joint, its constants as evidence.
+Obligation LipschitzGains(const controllers::FuzzyPidJoint& j, int joint) {
+  const double lp = TunerLipschitz(j.kp), lv = TunerLipschitz(j.kv), li = TunerLipschitz(j.ki);
+  Obligation o;
+  o.id = "meza.lipschitz_gains";
+  o.equation = "(2)";
+  o.joint = joint;
+  o.statement = "the tuned gains k_p(|q̃|), k_v(|q̃|), k_i(|ω|) are Lipschitz (each ramp p1 < p2, "
+                "p3 < p4 where its outputs differ): Lipschitz constants " +
+                Text(lp) + " N·m/rad², " + Text(lv) + " N·m·s/rad², " + Text(li) +
+                " N·m/(rad·s)²";
+  o.uses = {"controller.joints[" + std::to_string(joint) + "]"};
+  o = DecideHypothesis(o, std::isfinite(lp) && std::isfinite(lv) && std::isfinite(li));
+  if (o.status != Status::kHolds)
+    o.message = "a tuner of joint " + std::to_string(joint + 1) + " has equal breakpoints where "
+                "its outputs differ: its gain jumps, so the closed loop is not Lipschitz and V̇ "
+                "of Proposition 1 is undefined there";
+  return o;
+}
+
 ControllerTheorem FromFuzzy(const controllers::FuzzyPidParameters& p,
                             const analysis::JointSpaceBounds& bounds, const TheoremOptions& options) {
   MezaLaw law;
@@ -83,11 +125,19 @@ ControllerTheorem FromFuzzy(const controllers::FuzzyPidParameters& p,
   MezaOptions o;
   o.alpha = p.alpha;
   o.kv_rho_share = options.kv_rho_share;
-  return Meza(std::move(law), bounds, o,
-              {"gain ranges [k1, k3] of each tuner (Assumption 1); ε_i = p1 of the k_i tuner "
-               "(Assumption 2); α = the controller's alpha",
-               "near ω = 0 the k_i tuner outputs its S-rule value k3, the largest: Assumption 2's "
-               "K'_il is k_iu/α, so K'_p > 0 needs k_iu (the sound reading of (11))"});
+  ControllerTheorem t =
+      Meza(std::move(law), bounds, o,
+           {"gain ranges [k1, k3] of each tuner (Assumption 1); ε_i = p1 of the k_i tuner "
+            "(Assumption 2); α = the controller's alpha",
+            "near ω = 0 the k_i tuner outputs its S-rule value k3, the largest: Assumption 2's "
+            "K'_il is k_iu/α, so K'_p > 0 needs k_iu (the sound reading of (11))"});
+  std::vector<Obligation> lipschitz;
+  for (size_t i = 0; i < p.joints.size(); ++i)
+    lipschitz.push_back(LipschitzGains(p.joints[i], static_cast<int>(i)));
+  t.obligations.insert(t.obligations.begin(), lipschitz.begin(), lipschitz.end());
+  t.status = Combine(t.obligations);
+  if (t.meza) t.meza->status = t.status;
+  return t;
 }
 
 ControllerTheorem FromPid(const controllers::PidParameters& p, double gravity_scale,
@@ -120,6 +170,13 @@ ControllerTheorem FromPid(const controllers::PidParameters& p, double gravity_sc
   return Meza(std::move(law), bounds, o, std::move(notes));
 }
 
+// Why bounds over the joint limits do not hold at every reachable position.
+std::string NotEveryPosition(const models::RobotModel<double>& robot) {
+  if (!models::PeriodJointBox(robot))
+    return "a prismatic joint: the reachable set is unbounded";
+  return "the bounds are over the joint limits, not one period of each revolute joint";
+}
+
 ControllerTheorem FromPdFamily(PdFamilyLaw law, const controllers::ControllerSpec& spec,
                                const models::RobotModel<double>& robot,
                                const analysis::JointSpaceBounds& bounds) {
@@ -127,6 +184,8 @@ ControllerTheorem FromPdFamily(PdFamilyLaw law, const controllers::ControllerSpe
   law.gravity_compensation = spec.gravity_compensation;
   law.exact_gravity = spec.gravity_model.IsIdentity();
   PdFamilyBounds b;
+  b.every_position = models::CoversEveryPosition(robot, bounds.box);
+  if (!b.every_position) b.not_every_position = NotEveryPosition(robot);
   b.gravity_abs_max = bounds.gravity_abs_max;
   b.gravity_lipschitz = bounds.gravity_lipschitz;
   b.effort_limits.resize(n);

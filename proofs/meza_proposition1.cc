@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "models/scalars.h"
@@ -111,6 +112,52 @@ void AddCondition10(const std::vector<MezaJointGains>& gains, const MezaBounds& 
   }
 }
 
+std::string Text(double x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+// (11) asks for one α above every lower side and below every upper side at once: the interval
+// (max_i lower_i, min_i upper_i) must not be empty. Both ends are enclosed (a lower side whose
+// (10) is inconclusive is [its value, +∞), one whose (10) fails is +∞), so the obligation fails
+// only when even the most favourable ends leave no α.
+void AddAlphaFeasible(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
+                      const Sides& sides, const AlphaInterval& sound, std::vector<Obligation>& out) {
+  Range lowest_upper{kInfinity, kInfinity}, highest_lower{0.0, 0.0};
+  for (const Interval& side : sides.upper) {
+    lowest_upper.lower = std::min(lowest_upper.lower, side.lower());
+    lowest_upper.upper = std::min(lowest_upper.upper, side.upper());
+  }
+  for (size_t i = 0; i < gains.size(); ++i) {
+    if (const auto& side = sides.lower_sound[i]) {
+      highest_lower.lower = std::max(highest_lower.lower, side->lower());
+      highest_lower.upper = std::max(highest_lower.upper, side->upper());
+    } else {
+      highest_lower.upper = kInfinity;
+      if (!(gains[i].kp.lower > bounds.gravity_jacobian_row_sum[i].lower))
+        highest_lower.lower = kInfinity;  // (10) fails at joint i
+    }
+  }
+  Obligation o;
+  o.id = "meza.alpha_feasible";
+  o.equation = "(11)";
+  o.statement = "min_i k_vl,i / Σ_j max_q |M_ij| > max_i k_iu,i / (k_pl,i − Σ_j max_q "
+                "|∂g_i/∂q_j|): one α satisfies (11) at every joint";
+  o.lhs = lowest_upper;
+  o.rhs = highest_lower;
+  o.uses = {"inertia_row_sum", "gravity_jacobian_row_sum"};
+  o = Decide(o);
+  const std::string interval = "(" + Text(sound.lower) + ", " + Text(sound.upper) + ")";
+  if (o.status == Status::kFails)
+    o.message = "no feasible α: the sound interval " + interval + " 1/s is empty";
+  if (o.status == Status::kInconclusive)
+    o.message = "the sound interval " + interval + " 1/s of α is empty, but the enclosures "
+                "leave room for one: tighten the bounds (smaller --rel-gap)";
+  out.push_back(o);
+}
+
 void AddCondition11(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
                     const Sides& sides, double alpha, std::vector<Obligation>& out) {
   for (int i = 0; i < static_cast<int>(gains.size()); ++i) {
@@ -197,22 +244,32 @@ void AddCondition12And14(const std::vector<MezaJointGains>& gains, const MezaBou
     kv_sigma_min = std::min(kv_sigma_min, kv_sigma);
   }
   // (14), left side: η < λ_m{K_vσl} / (k_c α) (the printed K_vρ is K_vσ, see MezaOptions); its
-  // right side is the lower side of (11).
-  const Interval eta = Interval(kv_sigma_min) / (Of(bounds.coriolis_constant) * Interval(alpha));
-  const double eta_best =  // the largest η the enclosures allow
-      bounds.coriolis_constant.lower > 0.0
-          ? (Interval(kv_sigma_best) / (Interval(bounds.coriolis_constant.lower) * Interval(alpha)))
-                .upper()
-          : kInfinity;
+  // right side is the lower side of (11). Without Coriolis forces (k_c = 0: one joint, a
+  // Cartesian gantry) the cubic term of V̇ vanishes and (14) bounds nothing: η = +∞, and the
+  // region comes from the box and Assumption 2's ε (proofs/meza_region.h).
+  const double kc_lower = std::max(0.0, bounds.coriolis_constant.lower);
+  const double kc_upper = bounds.coriolis_constant.upper;
+  const auto eta_at = [&](double kv_sigma, double kc) {  // rounded down, +∞ for k_c = 0
+    if (!(kc > 0.0)) return kInfinity;
+    return (Interval(kv_sigma) / (Interval(kc) * Interval(alpha))).lower();
+  };
+  const double eta = eta_at(kv_sigma_min, kc_upper);
+  const double eta_best = kv_sigma_best > 0.0 ? eta_at(kv_sigma_best, kc_lower) : 0.0;
   Obligation o;
   o.id = "meza.condition_14";
   o.equation = "(14)";
-  o.statement = "the ball D of radius η < λ_m{K_vσl} / (k_c α) is not empty";
-  o.lhs = {eta.lower(), std::max(eta.upper(), eta_best)};
+  o.statement = kc_upper > 0.0 ? "the ball D of radius η < λ_m{K_vσl} / (k_c α) is not empty"
+                               : "the ball D of (14) is not empty: k_c = 0, so η is unbounded "
+                                 "by the Coriolis term (λ_m{K_vσl} > 0 is what remains)";
+  if (kc_upper > 0.0) {
+    o.lhs = {kv_sigma_min > 0.0 ? eta : 0.0, std::max(eta, eta_best)};
+  } else {  // η = +∞ whenever λ_m{K_vσl} > 0: the obligation is on λ_m{K_vσl}
+    o.lhs = {kv_sigma_min, std::max(kv_sigma_min, kv_sigma_best)};
+  }
   o.rhs = Exactly(0.0);
   o.uses = {"coriolis_constant", "inertia_row_sum"};
   result.obligations.push_back(Decide(o));
-  result.eta = std::max(0.0, eta.lower());
+  result.eta = kv_sigma_min > 0.0 ? std::max(0.0, eta) : 0.0;
   result.kv_sigma_min = kv_sigma_min;
 }
 
@@ -237,13 +294,17 @@ MezaResult CheckMezaProposition1(const std::vector<MezaJointGains>& gains, const
     result.alpha_choice = "geometric midpoint of the sound interval";
   } else {
     result.alpha = std::isfinite(result.alpha_sound.lower) ? result.alpha_sound.lower : 1.0;
-    result.alpha_choice = "no feasible α: evaluated at the sound lower end";
+    result.alpha_choice = "no feasible α: the sound interval is empty; evaluated at " +
+                          std::string(std::isfinite(result.alpha_sound.lower)
+                                          ? "its lower end"
+                                          : "α = 1 (its lower end is +∞)");
   }
   result.epsilon = kInfinity;
   for (const MezaJointGains& g : gains) result.epsilon = std::min(result.epsilon, g.ki_constant_radius);
 
   AddAssumptions(gains, result.obligations);
   AddCondition10(gains, bounds, result.obligations);
+  AddAlphaFeasible(gains, bounds, sides, result.alpha_sound, result.obligations);
   AddCondition11(gains, bounds, sides, result.alpha, result.obligations);
   AddCondition12And14(gains, bounds, options, result.alpha, result);
   result.status = Combine(result.obligations);

@@ -9,6 +9,7 @@
 #include "models/forward_dynamics.h"
 #include "models/gravity.h"
 #include "models/inertia.h"
+#include "models/reachable_box.h"
 #include "models/scalars.h"
 
 namespace robocert::proofs {
@@ -83,18 +84,20 @@ MezaRegion ComputeMezaRegion(const MezaLaw& law, const MezaResult& result,
                              const std::vector<Eigen::VectorXd>& setpoints) {
   MezaRegion region;
   const int n = static_cast<int>(law.gains.size());
+  region.eta_theorem = result.eta;
   region.eta = result.eta;
   region.epsilon = result.epsilon;
+  region.box = bounds.box;
   if (result.status != Status::kHolds) {
     region.message = "the obligations do not all hold: no region is certified";
     return region;
   }
   const double alpha = law.alpha;
   // δ: how far q̃ may go before q leaves the box the bounds hold on (∞ for a joint whose box is
-  // a full period of a revolute joint without limits: the bounds then hold for every q).
+  // a full period of a revolute joint: the bounds then hold for every q).
   double delta = kInfinity;
   for (int i = 0; i < n; ++i) {
-    if (robot.joints[i].IsUnlimitedRevolute() && bounds.box.upper[i] - bounds.box.lower[i] >= 2 * M_PI)
+    if (models::CoversEveryPosition(robot.joints[i], bounds.box.lower[i], bounds.box.upper[i]))
       continue;
     for (const Eigen::VectorXd& q_d : setpoints)
       delta = std::min({delta, q_d[i] - bounds.box.lower[i], bounds.box.upper[i] - q_d[i]});
@@ -102,6 +105,23 @@ MezaRegion ComputeMezaRegion(const MezaLaw& law, const MezaResult& result,
   if (!(delta > 0.0)) {
     region.message = "a set-point lies on or outside the box of the joint-space bounds";
     return region;
+  }
+  // V̇ < 0 is proven where the bounds hold: on D ∩ B, not on D. |q̃_i| ≤ ‖x‖, so the ball of
+  // radius min(η, δ) lies in B, and V̇ < 0 holds on it (a smaller ball than D).
+  region.eta_limited_by = "(14)";
+  if (delta < region.eta) {
+    region.eta = delta;
+    region.eta_limited_by = "box";
+  }
+  // Nothing bounds the region (k_c = 0, constant K_i, bounds over every position): V̇ ≤ 0 on the
+  // whole state space, and the region is stated for errors below half a turn, |q̃_i| < π.
+  const bool unbounded = !std::isfinite(region.eta) && !std::isfinite(region.epsilon);
+  if (unbounded) {
+    delta = M_PI;
+    region.eta = delta;
+    region.eta_limited_by = "half turn";
+    region.message = "V̇ ≤ 0 on the whole state space (k_c = 0, constant K_i, bounds over every "
+                     "position): the region is stated for |q̃_i| < π";
   }
 
   UpwardRounding upward;
@@ -162,6 +182,13 @@ MezaRegion ComputeMezaRegion(const MezaLaw& law, const MezaResult& result,
     return region;
   }
   region.level = c;
+  if (!std::isfinite(region.eta)) {  // k_c = 0: D is the ball of {W ≤ c} ⊇ Ω_c, inside B
+    region.eta = SqrtUp(Up(Interval(2.0) * Interval(c) / Interval(lambda)));
+    region.eta_limited_by = "level";
+    region.message = "k_c = 0: (14) bounds nothing; V̇ < 0 is checked on the ball that holds "
+                     "{W ≤ c} ⊇ Ω_c";
+  }
+  region.inside_bounds_box = true;
   const auto radius = [&](double k) {  // √(2c/k) rounded down
     return SqrtDown(-Up(Interval(-2.0) * Interval(c) / Interval(k)));
   };

@@ -33,8 +33,20 @@ struct MezaStepRegion {
 /// Ω_c and what it guarantees. All bounds are sound (interval arithmetic, rounded inward).
 struct MezaRegion {
   bool valid{false};  ///< false when the obligations do not hold (then nothing below is meant)
-  std::string message;
-  double eta{0.0};      ///< radius of D [mixed units, as the paper defines it]
+  std::string message;  ///< why not valid; when valid, how an unbounded D was made finite
+  /// Radius of the ball on which V̇ < 0 is proven [mixed units, as the paper defines it]: η of
+  /// (14), shrunk to the box of the bounds (|q̃_i| < δ_i, δ_i the distance of q_d,i to the box's
+  /// edge) when D would leave it; when (14) bounds nothing (k_c = 0), the radius of the ball
+  /// that holds {W ≤ c}.
+  double eta{0.0};
+  double eta_theorem{0.0};  ///< η of (14) itself (+∞ when k_c = 0)
+  /// What set `eta`: "(14)"; "box" (shrunk to the box); "half turn" (nothing bounds the region:
+  /// |q̃_i| < π); "level" (k_c = 0: the ball that holds {W ≤ c}).
+  std::string eta_limited_by;
+  /// The ball of radius `eta` and Ω_c lie inside `box`, over which the bounds were computed
+  /// (always so when valid; stated for the record).
+  bool inside_bounds_box{false};
+  models::JointBox box;  ///< the box of the joint-space bounds [rad or m]
   double epsilon{0.0};  ///< radius of N in ω [rad·s]; +∞ for constant gains
   /// c: every x on the boundary of D ∩ N has V(x) > c, so the connected component of {V ≤ c}
   /// that holds the origin lies in D ∩ N and is positively invariant.

@@ -56,14 +56,17 @@ void AddGainConditions(const PdFamilyLaw& law, std::vector<Obligation>& out) {
 
 void AddGravityCompensation(const PdFamilyLaw& law, const PdFamilyBounds& bounds,
                             PdFamilyResult& result) {
-  Obligation exact = Make("reyes.exact_gravity_compensation", "(3)", -1,
-                          "the compensation ĝ(q) equals the plant's g(q)",
-                          Exactly(law.exact_gravity ? 1.0 : 0.0), Exactly(0.5));
+  Obligation exact;
+  exact.id = "reyes.exact_gravity_compensation";
+  exact.equation = "(3)";
+  exact.statement = "the compensation ĝ(q) equals the plant's g(q)";
+  exact = DecideHypothesis(exact, law.exact_gravity);
   if (!law.exact_gravity) {
     exact.message =
         "ĝ differs from g: global asymptotic stability of q_d is not implied; the steady-state "
         "error is bounded instead";
-    if (bounds.gravity_error_abs_max.size() == static_cast<size_t>(law.Kp.size())) {
+    if (bounds.every_position &&
+        bounds.gravity_error_abs_max.size() == static_cast<size_t>(law.Kp.size())) {
       // At an equilibrium K_p f(Λ q̃) = g(q) − ĝ(q), so |f(λ_i q̃_i)| ≤ max|g_i − ĝ_i| / k_pi.
       Eigen::VectorXd bound(law.Kp.size());
       for (int i = 0; i < law.Kp.size(); ++i) {
@@ -84,6 +87,11 @@ void AddUniqueEquilibrium(const PdFamilyLaw& law, const PdFamilyBounds& bounds,
                       "contraction, so the equilibrium is unique",
                       Exactly(kp_min), {bounds.gravity_lipschitz.lower, bounds.gravity_lipschitz.upper},
                       {"gravity_lipschitz"});
+  if (!bounds.every_position) {
+    o.status = Status::kInconclusive;
+    o.message = "k_g is known over the joint limits only (" + bounds.not_every_position +
+                "): nothing keeps the state there, so no global statement follows";
+  }
   result.obligations.push_back(o);
   if (o.status == Status::kHolds) {
     // K_p q̃ = g(q_d) + (g(q) − g(q_d)) gives λ_min ‖q̃‖ ≤ max‖g‖ + k_g ‖q̃‖.
@@ -109,11 +117,19 @@ void AddTorqueLimits(const PdFamilyLaw& law, const PdFamilyBounds& bounds, PdFam
                         Exactly(bounds.effort_limits[i]), {bound.lower(), bound.upper()},
                         {"gravity_abs_max[" + std::to_string(i) + "]"});
     o.decides = false;
-    if (o.status != Status::kHolds)
+    if (!std::isfinite(bounds.effort_limits[i])) {
+      o.statement = "joint " + std::to_string(i + 1) + " has no effort limit: nothing to saturate";
+      o = DecideHypothesis(o, true);
+    } else if (law.gravity_compensation && !bounds.every_position && std::isfinite(sup_f)) {
+      o.status = Status::kInconclusive;
+      o.message = "max_q |g_i(q)| is known over the joint limits only (" +
+                  bounds.not_every_position + "): the torque bound does not cover every position";
+    } else if (o.status != Status::kHolds) {
       o.message = std::isfinite(sup_f)
                       ? "the torque bound exceeds the actuator limit: the law may saturate, and "
                         "global asymptotic stability is proven for the unsaturated loop only"
                       : "the law's torque is unbounded: it saturates for large errors";
+    }
     result.obligations.push_back(o);
   }
 }

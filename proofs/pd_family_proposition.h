@@ -9,6 +9,7 @@
 /// λ_min(K_p) > k_g, with a bounded steady-state error.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,8 +31,14 @@ struct PdFamilyLaw {
   bool exact_gravity{true};  ///< ĝ is the plant's own g (the same model)
 };
 
-/// The joint-space constants and limits the checks use.
+/// The joint-space constants and limits the checks use. Every statement here is global, so the
+/// bounds must hold at every position the state can reach (models/reachable_box.h).
 struct PdFamilyBounds {
+  /// The bounds below hold at every position (one period of each revolute joint). When false
+  /// (a prismatic joint, or bounds over the joint limits only), every obligation that needs them
+  /// is inconclusive and no steady-state error bound is given.
+  bool every_position{false};
+  std::string not_every_position;  ///< why every_position is false, for the messages
   std::vector<analysis::Enclosure> gravity_abs_max;  ///< max_q |g_i(q)| [N·m]
   analysis::Enclosure gravity_lipschitz;             ///< k_g = max_q ‖∂g/∂q‖₂ [N·m/rad]
   /// max_q |g_i(q) − ĝ_i(q)| [N·m], when ĝ differs from g and the bound is known.

@@ -46,7 +46,8 @@ std::string Headline(const CertifyRecord& record) {
     line += std::string(": ") + (holds ? "tightest obligation " : "deciding obligation ") +
             o->equation + (o->joint >= 0 ? " joint " + JointLabel(*o) : "") +
             (o->reading.empty() ? "" : " (" + o->reading + " reading)") + " " +
-            proofs::ToString(o->status) + ", margin " + FormatLower(o->margin, 4);
+            proofs::ToString(o->status) +
+            (proofs::HasMargin(*o) ? ", margin " + FormatLower(o->margin, 4) : "");
   }
   return line;
 }
@@ -62,8 +63,11 @@ Section VerdictSection(const CertifyRecord& record) {
                "right side) is "
              : "Decided by ") +
         o->id + " " + o->equation + (o->joint >= 0 ? ", joint " + JointLabel(*o) : "") + ": " +
-        o->statement + "; margin " + FormatLower(o->margin) +
-        " (a guaranteed lower bound of lhs − rhs)."});
+        o->statement +
+        (proofs::HasMargin(*o)
+             ? "; margin " + FormatLower(o->margin) + " (a guaranteed lower bound of lhs − rhs)."
+             : " (a hypothesis: " + proofs::ToString(o->status) +
+                   (o->message.empty() ? "" : ", " + o->message) + ").")});
   if (!c.theorem.notes.empty()) s.blocks.push_back(BulletList{c.theorem.notes});
   return s;
 }
@@ -221,16 +225,22 @@ Section ObligationsSection(const CertifyRecord& record) {
   }
   s.blocks.push_back(Paragraph{
       "Each obligation is lhs > rhs on the sound side of every enclosure it uses; margin is a "
-      "guaranteed lower bound of lhs − rhs. Rows with decides = no are reported beside the "
-      "deciding ones (another reading, a note)."});
+      "guaranteed lower bound of lhs − rhs. A hypothesis (yes or no by construction) has no "
+      "sides and no margin (-). Rows with decides = no are reported beside the deciding ones "
+      "(another reading, a note)."});
   Table t{{"equation", "name", "joint", "reading", "lhs", "rhs", "margin", "status", "decides",
            "condition"},
           {}};
-  for (const auto& o : obligations)
+  for (const auto& o : obligations) {
+    const bool hypothesis = o.kind == proofs::Kind::kHypothesis;
     t.rows.push_back({o.equation, o.id, JointLabel(o), o.reading.empty() ? "-" : o.reading,
-                      FormatRange(o.lhs.lower, o.lhs.upper), FormatRange(o.rhs.lower, o.rhs.upper),
-                      FormatLower(o.margin), proofs::ToString(o.status), o.decides ? "yes" : "no",
-                      o.statement + (o.message.empty() ? "" : " — " + o.message)});
+                      hypothesis ? "-" : FormatRange(o.lhs.lower, o.lhs.upper),
+                      hypothesis ? "-" : FormatRange(o.rhs.lower, o.rhs.upper),
+                      proofs::HasMargin(o) ? FormatLower(o.margin) : "-",
+                      proofs::ToString(o.status), o.decides ? "yes" : "no",
+                      (hypothesis ? "hypothesis: " : "") + o.statement +
+                          (o.message.empty() ? "" : " — " + o.message)});
+  }
   s.blocks.push_back(t);
   return s;
 }
@@ -279,6 +289,16 @@ Section RegionSection(const CertifyRecord& record) {
                                " of Ω_c = {V ≤ c} (Lyapunov function (8)) inside D; every x "
                                "with ‖x‖ ≤ " +
                                FormatLower(r->ball_radius) + " lies in Ω_c."});
+  std::string box;
+  for (Eigen::Index i = 0; i < r->box.lower.size(); ++i)
+    box += std::string(i ? " × " : "") + "[" + FormatLower(r->box.lower[i], 4) + ", " +
+           FormatUpper(r->box.upper[i], 4) + "]";
+  s.blocks.push_back(Paragraph{
+      "V̇ < 0 is proven on the ball of radius " + FormatLower(r->eta) + " (set by " +
+      r->eta_limited_by + (r->eta_limited_by == "box" ? ": D of (14) shrunk to the box" : "") +
+      "), which lies inside the box of the bounds " + box + " rad or m: " +
+      (r->inside_bounds_box ? "yes" : "no") + "." +
+      (r->message.empty() ? "" : " " + r->message + ".")});
   Table t{{"joint", "guaranteed initial error |q̃_i| [deg]", "|q̇_i| [rad/s]", "|ω_i| [rad·s]"}, {}};
   for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i)
     t.rows.push_back({std::to_string(i + 1), FormatLower(r->q_tilde_axis[i] * kDeg, 4),

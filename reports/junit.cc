@@ -16,8 +16,13 @@ std::string CaseName(const proofs::Obligation& o) {
 
 std::string Detail(const proofs::Obligation& o) {
   std::ostringstream out;
-  out << std::setprecision(10) << o.statement << "\nlhs in [" << o.lhs.lower << ", " << o.lhs.upper
-      << "], rhs in [" << o.rhs.lower << ", " << o.rhs.upper << "], margin " << o.margin;
+  out << std::setprecision(10) << o.statement;
+  if (o.kind == proofs::Kind::kHypothesis) {
+    out << "\nhypothesis: " << proofs::ToString(o.status);
+  } else {
+    out << "\nlhs in [" << o.lhs.lower << ", " << o.lhs.upper << "], rhs in [" << o.rhs.lower
+        << ", " << o.rhs.upper << "], margin " << o.margin;
+  }
   if (!o.message.empty()) out << "\n" << o.message;
   return out.str();
 }
@@ -52,8 +57,15 @@ std::string JUnitXml(const std::string& suite, const std::vector<proofs::Obligat
       xml << "      <skipped message=\"" << XmlEscape(o.message.empty() ? ToString(o.status) : o.message)
           << "\"/>\n";
     } else if (o.status == proofs::Status::kFails) {
-      xml << "      <failure message=\"fails: margin " << o.margin << "\" type=\"fails\">" << detail
-          << "</failure>\n";
+      std::ostringstream message;
+      message << "fails: ";
+      if (proofs::HasMargin(o)) {
+        message << "margin " << o.margin;
+      } else {
+        message << "hypothesis";
+      }
+      xml << "      <failure message=\"" << XmlEscape(message.str()) << "\" type=\"fails\">"
+          << detail << "</failure>\n";
     } else {
       xml << "      <error message=\"inconclusive\" type=\"inconclusive\">" << detail << "</error>\n";
     }

@@ -24,6 +24,11 @@ nlohmann::json EnclosuresJson(const std::vector<analysis::Enclosure>& v) {
   return j;
 }
 
+// A joint box in SI (rad for revolute joints, m for prismatic ones).
+nlohmann::json BoxJson(const models::JointBox& box) {
+  return {{"lower", List(box.lower)}, {"upper", List(box.upper)}, {"unit", "rad or m"}};
+}
+
 nlohmann::json RegionJson(const proofs::MezaRegion& r) {
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& s : r.steps)
@@ -33,6 +38,11 @@ nlohmann::json RegionJson(const proofs::MezaRegion& r) {
   return {{"level", r.level},
           {"ball_radius", r.ball_radius},
           {"eta", Number(r.eta)},
+          {"eta_theorem", Number(r.eta_theorem)},
+          {"eta_limited_by", r.eta_limited_by},
+          {"inside_bounds_box", r.inside_bounds_box},
+          {"box", BoxJson(r.box)},
+          {"note", r.message},
           {"epsilon", Number(r.epsilon)},
           {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
           {"guaranteed_initial_error_deg",
@@ -88,7 +98,8 @@ nlohmann::json ToJson(const proofs::Obligation& o) {
           {"statement", o.statement},
           {"lhs", {Number(o.lhs.lower), Number(o.lhs.upper)}},
           {"rhs", {Number(o.rhs.lower), Number(o.rhs.upper)}},
-          {"margin", Number(o.margin)},
+          {"kind", proofs::ToString(o.kind)},
+          {"margin", proofs::HasMargin(o) ? Number(o.margin) : nlohmann::json(nullptr)},
           {"uses", o.uses},
           {"message", o.message}};
 }
@@ -142,6 +153,10 @@ nlohmann::json ToJson(const CertifyRecord& record) {
     j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
   j["falsification"] = FalsificationJson(c.falsification);
   j["bounds"] = record.bounds ? ToJson(*record.bounds) : nlohmann::json(nullptr);
+  j["bounds_scope"] = nullptr;
+  if (record.bounds)
+    j["bounds_scope"] = {{"box", BoxJson(c.bounds_box)},
+                         {"every_position", c.bounds_every_position}};
   return j;
 }
 
@@ -151,8 +166,10 @@ std::optional<proofs::Obligation> DecidingObligation(const proofs::Certificate& 
     for (const auto& o : all)
       if (o.decides && o.status == wanted) return o;
   std::optional<proofs::Obligation> tightest;
-  for (const auto& o : all)
-    if (o.decides && (!tightest || RelativeMargin(o) < RelativeMargin(*tightest))) tightest = o;
+  for (const auto& o : all)  // a hypothesis has no margin: never the tightest
+    if (o.decides && proofs::HasMargin(o) &&
+        (!tightest || RelativeMargin(o) < RelativeMargin(*tightest)))
+      tightest = o;
   return tightest;
 }
 

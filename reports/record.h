@@ -26,12 +26,14 @@ struct CertifyRecord {
 
 /// The record as JSON: the provenance keys (provenance.h), robot, controller, verdict, reason,
 /// theorem, notes, obligations, alpha, eta, epsilon, region_of_attraction,
-/// steady_state_error_bound_deg (PD family, when known), falsification, bounds, seconds.
+/// steady_state_error_bound_deg (PD family, when known), falsification, bounds, bounds_scope
+/// (the box of the bounds and whether it holds every reachable position), seconds.
 /// Angles at the edge are in degrees and say so (`_deg`); everything else is SI.
 nlohmann::json ToJson(const CertifyRecord& record);
 
 /// One obligation as JSON: id (the equation label), name, equation, joint (1-based or null),
-/// reading, decides, status, statement, lhs and rhs as [lower, upper], margin, uses, message.
+/// reading, decides, status, statement, lhs and rhs as [lower, upper], kind ("inequality" or
+/// "hypothesis"), margin (null for a hypothesis), uses, message.
 nlohmann::json ToJson(const proofs::Obligation& obligation);
 
 /// The bounds as JSON: robot, model_hash, rel_gap, time_limit, time_limit_hit, seconds,
@@ -39,8 +41,9 @@ nlohmann::json ToJson(const proofs::Obligation& obligation);
 nlohmann::json ToJson(const analysis::JointSpaceBounds& bounds);
 
 /// The obligation that decided the verdict: the first failing deciding obligation, else the
-/// first inconclusive one, else (all hold) the tightest, i.e. the one with the smallest margin
-/// relative to |rhs|. Empty when there are no deciding obligations.
+/// first inconclusive one, else (all hold) the tightest, i.e. the inequality with the smallest
+/// margin relative to |rhs| (a hypothesis has no margin and is never the tightest). Empty when
+/// no deciding obligation qualifies.
 std::optional<proofs::Obligation> DecidingObligation(const proofs::Certificate& certificate);
 
 }  // namespace robocert::reports
