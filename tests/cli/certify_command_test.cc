@@ -16,6 +16,7 @@ namespace robocert {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::ReadFile;
 using testing::RunCli;
 
@@ -217,6 +218,154 @@ TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {
   const std::string xml = ReadFile(junit);
   EXPECT_THAT(xml, HasSubstr("meza.condition_10"));
   EXPECT_THAT(xml, HasSubstr("<failure"));
+}
+
+
+// ---- Soundness: global claims over the reachable set, local regions inside their box, the
+// theorems' hypotheses (configs in tests/data/soundness/). ----
+
+// Every number in `j` is finite (JSON has no NaN or infinity; null stands for them).
+void ExpectEveryNumberFinite(const nlohmann::json& j, const std::string& path = "") {
+  if (j.is_number()) EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
+  if (j.is_object())
+    for (const auto& [key, value] : j.items()) ExpectEveryNumberFinite(value, path + "." + key);
+  if (j.is_array())
+    for (size_t i = 0; i < j.size(); ++i)
+      ExpectEveryNumberFinite(j[i], path + "[" + std::to_string(i) + "]");
+}
+
+TEST(CertifyCommand, PdWithoutGravityOnNarrowLimitsIsRejectedOnBoundsOverAWholeTurn) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r =
+      Certify("tests/data/soundness/pd-no-gravity-narrow-limits.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_EQ(r["verdict"], "rejected");
+  EXPECT_EQ(Find(r, "pd.unique_equilibrium", -1)["status"], "fails");
+  EXPECT_TRUE(r["bounds_scope"]["every_position"].get<bool>());
+  EXPECT_DOUBLE_EQ(r["bounds_scope"]["box"]["lower"][0].get<double>(), -M_PI);
+  EXPECT_THAT(out, Not(HasSubstr("unique equilibrium, ")));
+}
+
+TEST(CertifyCommand, MezaPidOnNarrowLimitsRecordsItsBallInsideTheBox) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r = Certify("tests/data/soundness/meza-pid-narrow-limits.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_NE(r["verdict"], "refuted") << out;
+  ASSERT_FALSE(r["region_of_attraction"].is_null()) << out;
+  const auto& region = r["region_of_attraction"];
+  EXPECT_TRUE(region["inside_bounds_box"].get<bool>());
+  EXPECT_LE(region["eta"].get<double>(), 15.0 * M_PI / 180.0 * (1 + 1e-12));
+  EXPECT_NEAR(region["box"]["upper"][1].get<double>(), 105.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(r["bounds_scope"]["every_position"].get<bool>());
+}
+
+TEST(CertifyCommand, SetPointTheActuatorCannotHoldIsRejected) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r = Certify("tests/data/soundness/pd-gravity-heavy-pendulum.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 1) << out;
+  const auto& hold = Find(r, "equilibrium.torque_within_limits", 1);
+  EXPECT_EQ(hold["status"], "fails");
+  EXPECT_TRUE(hold["decides"].get<bool>());
+  EXPECT_NEAR(hold["rhs"][0].get<double>(), 49.05, 1e-9);  // m g0 l/2 = 10 · 9.81 · 0.5 N·m
+}
+
+TEST(CertifyCommand, PidAndFuzzyPidOnThePendulumNeverExitFour) {
+  for (const char* config : {"tests/data/soundness/pid-pendulum.yaml",
+                             "tests/data/soundness/fuzzy-pid-pendulum.yaml"}) {
+    int code = -1;
+    std::string out;
+    const nlohmann::json r = Certify(config, &code, &out);
+    ASSERT_FALSE(r.is_null()) << config << out;
+    EXPECT_EQ(code, 0) << config << out;
+    EXPECT_THAT(out, Not(HasSubstr("empty interval"))) << config;
+    EXPECT_TRUE(r["eta"].is_null()) << config;  // η of (14) is +∞ without Coriolis forces
+    EXPECT_GT(r["region_of_attraction"]["eta"].get<double>(), 0.0) << config;
+  }
+}
+
+TEST(CertifyCommand, SetPointOutsideANarrowBoxGivesAVerdictNotACrash) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r =
+      Certify("tests/data/soundness/pid-setpoint-outside-limits.yaml", &code, &out);
+  EXPECT_THAT(code, ::testing::AnyOf(1, 2, 3)) << out;
+  EXPECT_THAT(out, Not(HasSubstr("empty interval")));
+}
+
+TEST(CertifyCommand, UnlimitedEffortPrintsNoNanAnywhere) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r =
+      Certify("tests/data/soundness/pd-gravity-unlimited-effort.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_THAT(out, Not(HasSubstr("nan")));
+  ExpectEveryNumberFinite(r);
+  for (int joint = 1; joint <= 2; ++joint) {
+    const auto& torque = Find(r, "reyes.torque_within_limits", joint);
+    EXPECT_EQ(torque["status"], "holds");
+    EXPECT_EQ(torque["kind"], "hypothesis");
+    EXPECT_TRUE(torque["margin"].is_null());
+  }
+  std::filesystem::create_directories(kTemp);
+  const auto report = kTemp / "unlimited-report";
+  const auto result = RunCli("certify tests/data/soundness/pd-gravity-unlimited-effort.yaml "
+                             "--report '" + report.string() + "' --report-grid 3");
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_THAT(ReadFile(report / "report.md"), Not(HasSubstr("nan")));
+}
+
+TEST(CertifyCommand, ExactGravityCompensationIsAHypothesisNeverTheTightest) {
+  int code = -1;
+  const nlohmann::json r = Certify("examples/pd-gravity.yaml", &code);
+  ASSERT_FALSE(r.is_null());
+  const auto& exact = Find(r, "reyes.exact_gravity_compensation", -1);
+  EXPECT_EQ(exact["kind"], "hypothesis");
+  EXPECT_EQ(exact["status"], "holds");
+  EXPECT_TRUE(exact["margin"].is_null());
+  EXPECT_EQ(Find(r, "reyes.kp_diagonal_positive", 1)["kind"], "inequality");
+  // The report's first line names the tightest inequality, not the hypothesis (once "(3) holds,
+  // margin 0.5" from the comparison 1 > 0.5).
+  std::filesystem::create_directories(kTemp);
+  const auto report = kTemp / "pd-gravity-report";
+  const auto result = RunCli("certify examples/pd-gravity.yaml --report '" + report.string() +
+                             "' --report-grid 3");
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const std::string md = ReadFile(report / "report.md");
+  const std::string first_line = md.substr(0, md.find('\n'));
+  EXPECT_THAT(first_line, HasSubstr("tightest obligation τ_max,i > |g_i(q*)|"));
+  EXPECT_THAT(first_line, Not(HasSubstr("margin 0.5")));
+}
+
+TEST(CertifyCommand, NoFeasibleAlphaSaysSoAndFails) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r = Certify("tests/data/soundness/pid-no-feasible-alpha.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_THAT(out, HasSubstr("no feasible α: the sound interval (inf, "));
+  EXPECT_THAT(out, Not(HasSubstr("chosen 1")));
+  const auto& feasible = Find(r, "meza.alpha_feasible", -1);
+  EXPECT_EQ(feasible["status"], "fails");
+  EXPECT_THAT(feasible["message"].get<std::string>(), HasSubstr("no feasible α"));
+}
+
+TEST(CertifyCommand, EqualBreakpointsFailTheLipschitzHypothesis) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r =
+      Certify("tests/data/soundness/fuzzy-pid-equal-breakpoints.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 1) << out;
+  const auto& lipschitz = Find(r, "meza.lipschitz_gains", 1);
+  EXPECT_EQ(lipschitz["status"], "fails");
+  EXPECT_EQ(lipschitz["kind"], "hypothesis");
+  EXPECT_THAT(r["reason"].get<std::string>(), HasSubstr("meza.lipschitz_gains"));
 }
 
 }  // namespace

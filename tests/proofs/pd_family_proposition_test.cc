@@ -1,5 +1,8 @@
 // The PD family (Reyes et al.) and PD without gravity compensation on CICESE-arm constants.
 
+#include <cmath>
+#include <limits>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -21,6 +24,7 @@ analysis::Enclosure Around(double x, double width = 0.0) {
 
 PdFamilyBounds CiceseBounds() {
   PdFamilyBounds bounds;
+  bounds.every_position = true;  // the CICESE arm's joints are unlimited: one turn covers them
   bounds.gravity_abs_max = {Around(a + b), Around(b)};
   const double t = (a + b + b) / 2, d = (a + b - b) / 2;
   bounds.gravity_lipschitz = Around(t + std::sqrt(d * d + b * b), 1e-9);
@@ -100,6 +104,31 @@ TEST(PdFamily, PdWithoutGravityNeedsKpAboveTheGravityLipschitzConstant) {
   const PdFamilyResult bad = CheckPdFamily(weak, CiceseBounds());
   EXPECT_EQ(Find(bad, "pd.unique_equilibrium").status, Status::kFails);
   EXPECT_EQ(bad.status, Status::kFails);
+}
+
+
+TEST(PdFamily, BoundsOverTheJointLimitsOnlyMakeNoGlobalStatement) {
+  PdFamilyLaw strong = Law(PdShape::kLinear, 50, 50, 10, 1);
+  strong.gravity_compensation = false;
+  PdFamilyBounds limits = CiceseBounds();
+  limits.every_position = false;
+  limits.not_every_position = "over the joint limits";
+  const PdFamilyResult r = CheckPdFamily(strong, limits);
+  EXPECT_EQ(Find(r, "pd.unique_equilibrium").status, Status::kInconclusive);
+  EXPECT_FALSE(r.steady_state_error_bound);
+  const PdFamilyResult tanh = CheckPdFamily(Law(PdShape::kTanh, 10, 2, 5, 1), limits);
+  EXPECT_EQ(Find(tanh, "reyes.torque_within_limits", 1).status, Status::kInconclusive);
+}
+
+TEST(PdFamily, UnlimitedActuatorHoldsItsTorqueObligationWithoutMargin) {
+  PdFamilyBounds bounds = CiceseBounds();
+  bounds.effort_limits[1] = std::numeric_limits<double>::infinity();
+  const PdFamilyResult r = CheckPdFamily(Law(PdShape::kLinear, 500, 50, 100, 5), bounds);
+  const Obligation& j2 = Find(r, "reyes.torque_within_limits", 1);
+  EXPECT_EQ(j2.status, Status::kHolds);
+  EXPECT_EQ(j2.kind, Kind::kHypothesis);
+  EXPECT_FALSE(HasMargin(j2));
+  EXPECT_EQ(Find(r, "reyes.exact_gravity_compensation").kind, Kind::kHypothesis);
 }
 
 }  // namespace
