@@ -75,8 +75,15 @@ std::vector<Obligation> EquilibriumTorqueObligations(const ControllerTheorem& th
       }
     }
   } else {
-    for (int i = 0; i < n; ++i)
-      rhs[i] = {0.0, every_position ? bounds.gravity_abs_max[i].upper : kInfinity};
+    for (int i = 0; i < n; ++i) rhs[i] = {0.0, kInfinity};
+  }
+  // A wide box q_d ± bound overestimates |g_i| (interval dependency): max_q |g_i| over every
+  // position caps it, soundly.
+  if (every_position) {
+    for (int i = 0; i < n; ++i) {
+      rhs[i].upper = std::min(rhs[i].upper, bounds.gravity_abs_max[i].upper);
+      rhs[i].lower = std::min(rhs[i].lower, rhs[i].upper);
+    }
   }
   for (int i = 0; i < n; ++i) {
     const double limit = robot.joints[i].effort_limit;
@@ -89,12 +96,11 @@ std::vector<Obligation> EquilibriumTorqueObligations(const ControllerTheorem& th
                         "the law applies τ = g(q_d), which the actuator must supply"
                       : "τ_max,i > |g_i(q*)| at every set-point, q* the equilibrium (|q̃*| within "
                         "the steady-state error bound, else anywhere): at rest τ = g(q*)";
-    o.uses = {radius ? "g(q) by interval evaluation"
-                     : "gravity_abs_max[" + std::to_string(i) + "]"};
+    if (radius) o.uses.push_back("g(q) by interval evaluation");
+    if (every_position) o.uses.push_back("gravity_abs_max[" + std::to_string(i) + "]");
     if (!std::isfinite(limit)) {
-      o.statement = "joint " + std::to_string(i + 1) +
-                    " has no effort limit: it holds any "
-                    "equilibrium";
+      o.statement =
+          "joint " + std::to_string(i + 1) + " has no effort limit: it holds any equilibrium";
       out.push_back(DecideHypothesis(o, true));
       continue;
     }

@@ -87,8 +87,9 @@ void AddUniqueEquilibrium(const PdFamilyLaw& law, const PdFamilyBounds& bounds,
                       "contraction, so the equilibrium is unique",
                       Exactly(kp_min), {bounds.gravity_lipschitz.lower, bounds.gravity_lipschitz.upper},
                       {"gravity_lipschitz"});
-  if (!bounds.every_position) {
+  if (!bounds.every_position) {  // a margin over the limits would mean nothing here
     o.status = Status::kInconclusive;
+    o.margin = std::numeric_limits<double>::quiet_NaN();
     o.message = "k_g is known over the joint limits only (" + bounds.not_every_position +
                 "): nothing keeps the state there, so no global statement follows";
   }
@@ -122,6 +123,7 @@ void AddTorqueLimits(const PdFamilyLaw& law, const PdFamilyBounds& bounds, PdFam
       o = DecideHypothesis(o, true);
     } else if (law.gravity_compensation && !bounds.every_position && std::isfinite(sup_f)) {
       o.status = Status::kInconclusive;
+      o.margin = std::numeric_limits<double>::quiet_NaN();
       o.message = "max_q |g_i(q)| is known over the joint limits only (" +
                   bounds.not_every_position + "): the torque bound does not cover every position";
     } else if (o.status != Status::kHolds) {

@@ -368,5 +368,24 @@ TEST(CertifyCommand, EqualBreakpointsFailTheLipschitzHypothesis) {
   EXPECT_THAT(r["reason"].get<std::string>(), HasSubstr("meza.lipschitz_gains"));
 }
 
+
+TEST(CertifyCommand, GlobalStatementOnAGantryIsInconclusiveAndItsPidGetsALocalVerdict) {
+  int code = -1;
+  std::string out;
+  nlohmann::json r = Certify("tests/data/soundness/pd-no-gravity-gantry.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 3) << out;
+  const auto& unique = Find(r, "pd.unique_equilibrium", -1);
+  EXPECT_EQ(unique["status"], "inconclusive");
+  EXPECT_TRUE(unique["margin"].is_null());
+  EXPECT_THAT(unique["message"].get<std::string>(), HasSubstr("prismatic"));
+  EXPECT_FALSE(r["bounds_scope"]["every_position"].get<bool>());
+  r = Certify("tests/data/soundness/pid-gantry.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_TRUE(r["region_of_attraction"]["inside_bounds_box"].get<bool>());
+  EXPECT_LE(r["region_of_attraction"]["eta"].get<double>(), 0.2);  // δ: z = 0.1 to its limit 0.3
+}
+
 }  // namespace
 }  // namespace robocert
