@@ -1,5 +1,7 @@
 #include "proofs/certificate.h"
 
+#include <cstdio>
+
 namespace robocert::proofs {
 namespace {
 
@@ -32,29 +34,9 @@ std::string ToString(Verdict verdict) {
   return "inconclusive";
 }
 
-Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds) {
-  Certificate certificate;
-  TheoremOptions theorem_options;
-  theorem_options.alpha = config.certify.alpha;
-  theorem_options.kv_rho_share = config.certify.kv_rho_share;
-  certificate.theorem = CheckControllerTheorem(config.controller, config.robot, bounds, theorem_options);
-  const ControllerTheorem& theorem = certificate.theorem;
-  if (theorem.kind == TheoremKind::kNone) {
-    certificate.verdict = Verdict::kInconclusive;
-    certificate.reason = theorem.message;
-    return certificate;
-  }
-  if (const Obligation* o = FirstNotHolding(theorem.obligations, Status::kFails)) {
-    certificate.verdict = Verdict::kRejected;
-    certificate.reason = Describe(*o) + " fails" + (o->message.empty() ? "" : ": " + o->message);
-    return certificate;
-  }
-  if (const Obligation* o = FirstNotHolding(theorem.obligations, Status::kInconclusive)) {
-    certificate.verdict = Verdict::kInconclusive;
-    certificate.reason = Describe(*o) + " is inconclusive: " + o->message +
-                         (bounds.time_limit_hit ? " (the bounds stopped at the time limit)" : "");
-    return certificate;
-  }
+namespace {
+
+FalsificationOptions FalsifyOptions(const analysis::Config& config) {
   FalsificationOptions falsify;
   falsify.samples = config.certify.samples;
   falsify.vdot_samples = config.certify.vdot_samples;
@@ -62,30 +44,176 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
   falsify.first_horizon = config.certify.first_horizon;
   falsify.convergence_ratio = config.certify.convergence_ratio;
   falsify.pd_error_box = config.certify.initial_error;
+  return falsify;
+}
+
+ControllerTheorem Theorem(const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
+                          const controllers::ModelChange& plant) {
+  TheoremOptions options;
+  options.alpha = config.certify.alpha;
+  options.kv_rho_share = config.certify.kv_rho_share;
+  options.plant = plant;
+  return CheckControllerTheorem(config.controller, config.robot, bounds, options);
+}
+
+// The verdict of the theorem's own obligations: false when they all hold.
+bool ObligationVerdict(const ControllerTheorem& theorem, const analysis::JointSpaceBounds& bounds,
+                       Certificate& certificate) {
+  if (theorem.kind == TheoremKind::kNone) {
+    certificate.verdict = Verdict::kInconclusive;
+    certificate.reason = theorem.message;
+    return true;
+  }
+  if (const Obligation* o = FirstNotHolding(theorem.obligations, Status::kFails)) {
+    certificate.verdict = Verdict::kRejected;
+    certificate.reason = Describe(*o) + " fails" + (o->message.empty() ? "" : ": " + o->message);
+    return true;
+  }
+  if (const Obligation* o = FirstNotHolding(theorem.obligations, Status::kInconclusive)) {
+    certificate.verdict = Verdict::kInconclusive;
+    certificate.reason = Describe(*o) + " is inconclusive: " + o->message +
+                         (bounds.time_limit_hit ? " (the bounds stopped at the time limit)" : "");
+    return true;
+  }
+  return false;
+}
+
+// The region (Meza) and the falsification of the theorem on the loop of `falsify`, and the
+// verdict they give once every obligation holds.
+void Falsify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
+             const FalsificationOptions& falsify, Certificate& certificate) {
+  const ControllerTheorem& theorem = certificate.theorem;
   const std::vector<Eigen::VectorXd>& setpoints = config.task.setpoints;
   if (theorem.kind == TheoremKind::kMeza) {
-    certificate.region = ComputeMezaRegion(*theorem.meza_law, *theorem.meza, bounds, config.robot, setpoints);
+    certificate.region =
+        ComputeMezaRegion(*theorem.meza_law, *theorem.meza, bounds, config.robot, setpoints);
     if (!certificate.region->valid) {
       certificate.verdict = Verdict::kInconclusive;
       certificate.reason = "the obligations hold but no domain of attraction could be certified: " +
                            certificate.region->message;
-      return certificate;
+      return;
     }
-    certificate.falsification = FalsifyMeza(*theorem.meza_law, *certificate.region, config.controller,
-                                            config.robot, setpoints, falsify);
+    certificate.falsification = FalsifyMeza(*theorem.meza_law, *certificate.region,
+                                            config.controller, config.robot, setpoints, falsify);
   } else {
-    certificate.falsification = FalsifyPdFamily(theorem, config.controller, config.robot, setpoints, falsify);
+    certificate.falsification =
+        FalsifyPdFamily(theorem, config.controller, config.robot, setpoints, falsify);
   }
   if (const auto& c = certificate.falsification->counterexample) {
     certificate.verdict = Verdict::kRefuted;
-    certificate.reason = "counterexample (" + c->kind + ", step " + std::to_string(c->step) + "): " + c->message;
-    return certificate;
+    certificate.reason =
+        "counterexample (" + c->kind + ", step " + std::to_string(c->step) + "): " + c->message;
+    return;
   }
   certificate.verdict = Verdict::kCertified;
   certificate.reason = "every deciding obligation holds soundly; " +
                        std::to_string(certificate.falsification->converged) + "/" +
                        std::to_string(certificate.falsification->samples) +
-                       " sampled starts converged with V non-increasing";
+                       " sampled starts converged";
+}
+
+// The ideal loop's certificate: the theorem with the plant = the model, simulated in the ideal
+// loop.
+IdealLoopVerdict IdealLoop(const analysis::Config& config,
+                           const analysis::JointSpaceBounds& bounds) {
+  Certificate ideal;
+  ideal.theorem = Theorem(config, bounds, {});
+  if (!ObligationVerdict(ideal.theorem, bounds, ideal))
+    Falsify(config, bounds, FalsifyOptions(config), ideal);
+  return {ideal.verdict, ideal.reason};
+}
+
+// The loop's verdict once the theorem's obligations hold: false when no loop check decides.
+bool LoopVerdict(const LoopCheck& check, Certificate& certificate) {
+  certificate.decided_by_loop = true;
+  if (const Obligation* o = FirstNotHolding(check.necessary, Status::kFails)) {
+    certificate.verdict = Verdict::kRefuted;
+    certificate.reason = "the config's loop: " + Describe(*o) + " fails: " + o->message +
+                         " (the theorem's obligations hold)";
+    return true;
+  }
+  if (const Obligation* o = FirstNotHolding(check.hypotheses, Status::kFails)) {
+    certificate.verdict = Verdict::kRejected;
+    certificate.reason = "the config's loop violates the hypothesis " + o->id + ": " + o->message;
+    return true;
+  }
+  if (const Obligation* o = FirstNotHolding(check.necessary, Status::kInconclusive)) {
+    certificate.verdict = Verdict::kInconclusive;
+    certificate.reason = "the config's loop: " + Describe(*o) + " is inconclusive: " + o->message;
+    return true;
+  }
+  certificate.decided_by_loop = false;
+  return false;
+}
+
+// The band is derived for a loop whose only failing deciding hypothesis is Coulomb friction.
+bool OnlyFrictionFails(const LoopCheck& check) {
+  for (const Obligation& o : check.necessary)
+    if (o.status == Status::kFails) return false;
+  for (const Obligation& o : check.hypotheses)
+    if (o.decides && o.status == Status::kFails && o.id != "loop.no_coulomb_friction") return false;
+  return true;
+}
+
+std::string Vector(const Eigen::VectorXd& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v[i]);
+    s += (i ? ", " : "") + std::string(buffer);
+  }
+  return s + "]";
+}
+
+// A rejected loop with a rest band: the band is the result, checked by simulating the loop.
+void CheckBand(const analysis::Config& config, const Eigen::VectorXd& band,
+               Certificate& certificate) {
+  FalsificationOptions falsify = FalsifyOptions(config);
+  falsify.loop = config.simulation;
+  falsify.steady_state_band = band;
+  certificate.falsification = FalsifyPdFamily(certificate.theorem, config.controller, config.robot,
+                                              config.task.setpoints, falsify);
+  if (const auto& c = certificate.falsification->counterexample) {
+    certificate.verdict = Verdict::kRefuted;
+    certificate.reason = "the rest band " + Vector(band) + " rad is broken (step " +
+                         std::to_string(c->step) + "): " + c->message;
+    return;
+  }
+  certificate.reason += "; instead the loop converges to the rest band |q̃_i| ≤ " + Vector(band) +
+                        " rad (" + std::to_string(certificate.falsification->converged) + "/" +
+                        std::to_string(certificate.falsification->samples) +
+                        " simulated ends inside)";
+}
+
+}  // namespace
+
+Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds) {
+  Certificate certificate;
+  certificate.loop = DescribeLoop(config);
+  certificate.theorem = Theorem(config, bounds, config.simulation.plant);
+  if (certificate.theorem.kind == TheoremKind::kNone) {
+    ObligationVerdict(certificate.theorem, bounds, certificate);
+    return certificate;
+  }
+  certificate.loop_check = CheckLoopHypotheses(certificate.theorem, config, bounds);
+  const LoopCheck& check = certificate.loop_check;
+  if (!ObligationVerdict(certificate.theorem, bounds, certificate) &&
+      !LoopVerdict(check, certificate)) {
+    FalsificationOptions falsify = FalsifyOptions(config);
+    falsify.loop = config.simulation;
+    Falsify(config, bounds, falsify, certificate);
+  } else if (certificate.verdict == Verdict::kRejected && check.steady_state_band &&
+             certificate.theorem.status == Status::kHolds && OnlyFrictionFails(check)) {
+    CheckBand(config, *check.steady_state_band, certificate);
+  }
+  if (!certificate.loop.Smooth()) {
+    certificate.ideal_loop =
+        certificate.verdict == Verdict::kCertified
+            ? IdealLoopVerdict{Verdict::kCertified,
+                               "every deciding obligation holds soundly (the ideal loop was "
+                               "not simulated apart: the config's loop was)"}
+            : IdealLoop(config, bounds);
+  }
   return certificate;
 }
 

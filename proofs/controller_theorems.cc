@@ -120,25 +120,60 @@ ControllerTheorem FromPid(const controllers::PidParameters& p, double gravity_sc
   return Meza(std::move(law), bounds, o, std::move(notes));
 }
 
+// The enclosures scaled by s, or [0, +∞) when no scale relates them to the robot's (a payload).
+std::vector<analysis::Enclosure> ScaledOrUnknown(const std::vector<analysis::Enclosure>& e,
+                                                 std::optional<double> s) {
+  std::vector<analysis::Enclosure> out;
+  for (const analysis::Enclosure& x : e) {
+    analysis::Enclosure y = x;
+    if (s) {
+      y = Scaled(x, *s);
+    } else {
+      y.lower = 0.0;
+      y.upper = kInfinity;
+    }
+    out.push_back(y);
+  }
+  return out;
+}
+
+// Gravity is linear in the masses: a model with masses × s and no payload has s · g.
+std::optional<double> MassScale(const controllers::ModelChange& change) {
+  if (change.payload_mass != 0.0) return std::nullopt;
+  return change.mass_scale;
+}
+
 ControllerTheorem FromPdFamily(PdFamilyLaw law, const controllers::ControllerSpec& spec,
                                const models::RobotModel<double>& robot,
-                               const analysis::JointSpaceBounds& bounds) {
+                               const analysis::JointSpaceBounds& bounds,
+                               const controllers::ModelChange& plant) {
   const int n = robot.dof();
+  const controllers::ModelChange& g_hat = spec.gravity_model;
   law.gravity_compensation = spec.gravity_compensation;
-  law.exact_gravity = spec.gravity_model.IsIdentity();
+  law.exact_gravity =
+      g_hat.mass_scale == plant.mass_scale && g_hat.payload_mass == plant.payload_mass;
   PdFamilyBounds b;
-  b.gravity_abs_max = bounds.gravity_abs_max;
-  b.gravity_lipschitz = bounds.gravity_lipschitz;
+  // With ĝ the gravity bounds enter the torque (ĝ's); without, the equilibrium (the plant's).
+  b.gravity_abs_max =
+      ScaledOrUnknown(bounds.gravity_abs_max, MassScale(law.gravity_compensation ? g_hat : plant));
+  b.gravity_lipschitz = ScaledOrUnknown({bounds.gravity_lipschitz}, MassScale(plant))[0];
   b.effort_limits.resize(n);
   for (int i = 0; i < n; ++i) b.effort_limits[i] = robot.joints[i].effort_limit;
-  if (law.gravity_compensation && !law.exact_gravity && spec.gravity_model.payload_mass == 0.0) {
+  // g_plant − ĝ = (s_plant − s_ĝ) g when the payloads agree.
+  if (law.gravity_compensation && !law.exact_gravity && g_hat.payload_mass == plant.payload_mass) {
     for (const auto& e : bounds.gravity_abs_max)
-      b.gravity_error_abs_max.push_back(Scaled(e, 1.0 - spec.gravity_model.mass_scale));
+      b.gravity_error_abs_max.push_back(Scaled(e, plant.mass_scale - g_hat.mass_scale));
   }
   ControllerTheorem t;
   t.kind = TheoremKind::kPdFamily;
-  t.notes.push_back(law.exact_gravity ? "exact gravity: ĝ's model is the unchanged robot"
-                                      : "ĝ's model differs from the robot");
+  t.notes.push_back(law.exact_gravity ? "exact gravity: ĝ's model is the plant the config runs"
+                                      : "ĝ's model differs from the plant the config runs");
+  if (!plant.IsIdentity())
+    t.notes.push_back("the plant (simulation.plant) has masses × " +
+                      std::to_string(plant.mass_scale) + " and a payload of " +
+                      std::to_string(plant.payload_mass) + " kg; ĝ masses × " +
+                      std::to_string(g_hat.mass_scale) + ", payload " +
+                      std::to_string(g_hat.payload_mass) + " kg");
   PdFamilyResult r = CheckPdFamily(law, b);
   t.theorem = r.theorem;
   t.obligations = r.obligations;
@@ -201,7 +236,7 @@ ControllerTheorem CheckControllerTheorem(const controllers::ControllerSpec& spec
     law.Kp = p->Kp;
     law.Kv = p->Kv;
     law.lambda = Eigen::VectorXd::Ones(p->Kp.size());
-    return FromPdFamily(std::move(law), spec, robot, bounds);
+    return FromPdFamily(std::move(law), spec, robot, bounds, options.plant);
   }
   if (const auto* p = std::get_if<ReyesParameters>(&spec.parameters)) {
     PdFamilyLaw law;
@@ -209,7 +244,7 @@ ControllerTheorem CheckControllerTheorem(const controllers::ControllerSpec& spec
     law.Kp = p->Kp;
     law.Kv = p->Kv;
     law.lambda = p->lambda;
-    return FromPdFamily(std::move(law), spec, robot, bounds);
+    return FromPdFamily(std::move(law), spec, robot, bounds, options.plant);
   }
   if (std::holds_alternative<ReyesSwitchingParameters>(spec.parameters))
     return None(spec.type, "the switching law (10) of Reyes et al. is not a member of the family "

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Which stability theorem covers a config's controller, and its obligations evaluated on the
-/// joint-space bounds of the robot (issue 5). The certify plant is the robot itself (the
-/// simulation's plant changes and friction are not part of any theorem).
+/// joint-space bounds of the robot (issue 5). The PD family's gravity compensation is checked
+/// against the plant of TheoremOptions::plant; the other loop hypotheses (friction, velocity
+/// estimation, sampling) are in proofs/loop_hypotheses.h.
 ///
 /// | controller | theorem |
 /// |---|---|
@@ -24,6 +25,7 @@
 #include "analysis/joint_space_bounds.h"
 #include "controllers/controller_config.h"
 #include "controllers/fuzzy_tuner.h"
+#include "controllers/model_estimate.h"
 #include "models/robot_model.h"
 #include "proofs/meza_proposition1.h"
 #include "proofs/obligation.h"
@@ -57,6 +59,9 @@ struct MezaLaw {
 struct TheoremOptions {
   std::optional<double> alpha;  ///< α for the constant-gain PID (`certify.alpha`); empty: chosen
   double kv_rho_share{0.01};    ///< MezaOptions::kv_rho_share
+  /// The plant relative to the robot (simulation.plant): the PD family's gravity hypotheses
+  /// are about the plant's g, which is plant.mass_scale · g plus the payload's.
+  controllers::ModelChange plant;
 };
 
 /// The theorem chosen for a controller and its evaluated obligations.

@@ -31,6 +31,42 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   return o;
 }
 
+bool HasCoulombFriction(const models::RobotModel<double>& robot,
+                        const analysis::SimulatorOptions& loop) {
+  for (const auto& joint : analysis::PlantModel(robot, loop).joints)
+    if (joint.coulomb_friction > 0.0) return true;
+  return false;
+}
+
+// The loop a run simulates: options.loop or the ideal one, with a trace every `output_period`
+// seconds (sampled: every whole number of periods nearest below it, at least one).
+analysis::SimulatorOptions SimulatedLoop(const FalsificationOptions& options,
+                                         const models::RobotModel<double>& robot,
+                                         double output_period) {
+  if (!options.loop) return IdealLoop(robot.dof(), output_period);
+  analysis::SimulatorOptions o = *options.loop;
+  o.output_period = output_period;
+  // An adaptive step stalls on the jump of f_c sign(q̇) at rest (the plant sticks): the classical
+  // Runge–Kutta step of the config, fixed, integrates the same friction law.
+  if (o.coulomb_velocity_scale == 0.0 && HasCoulombFriction(robot, o))
+    o.integrator = analysis::Integrator::kRk4;
+  if (o.control_period > 0.0)
+    o.trace_stride = std::max(1, static_cast<int>(std::floor(output_period / o.control_period)));
+  return o;
+}
+
+// Whether V is the theorem's Lyapunov function along this run: the loop is continuous with exact
+// q and q̇, the plant is the robot, without Coulomb friction, and no torque was clipped.
+bool FollowsTheoremV(const FalsificationOptions& options, const models::RobotModel<double>& robot,
+                     const analysis::SimulationTrace& trace) {
+  if (!options.loop) return true;
+  const analysis::SimulatorOptions& o = *options.loop;
+  if (o.control_period > 0.0 || o.velocity.type != analysis::VelocityEstimatorType::kExact ||
+      o.encoder_counts > 0 || !o.plant.IsIdentity())
+    return false;
+  return !HasCoulombFriction(robot, o) && trace.tau == trace.tau_cmd;
+}
+
 // A point of the unit ball in `dims` dimensions from the scrambled Halton point
 // u ∈ (0, 1)^(dims+1) at *index (advanced past it): the direction from the normal quantiles of
 // u_1…u_dims (a Gaussian vector's direction is uniform on the sphere), the radius
@@ -132,7 +168,8 @@ RunOutcome RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
   task.qd0 = x0.segment(n, n);
   // The trace every 5 ms (and at least 400 samples): the integral below is exact to O(h⁴).
   const analysis::SimulationTrace trace = analysis::Simulate(
-      robot, started, task, IdealLoop(n, std::min(5e-3, horizon / 400.0)));
+      robot, started, task, SimulatedLoop(options, robot, std::min(5e-3, horizon / 400.0)));
+  const bool follows_v = FollowsTheoremV(options, robot, trace);
   // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule with its end
   // correction (Euler–Maclaurin, exact for cubics), h²/12 (f'(a) − f'(b)) with f' = dq̃/dt = −q̇
   // exact on the trace: its error is O(h⁴). On the Meza example the largest rise of V between
@@ -155,7 +192,7 @@ RunOutcome RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
     if (k % stride != 0 && k != samples - 1) continue;
     x << q_tilde, trace.qd.col(k), omega0 + alpha * running + q_tilde - q_tilde0;
     v = loop.V(x);
-    if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12)) {
+    if (follows_v && v > v_previous + options.v_tolerance * std::max(v0, 1e-12)) {
       return {Counterexample{"V increased", step, x0, v - v_previous,
                              "V rose from " + std::to_string(v_previous) + " to " +
                                  std::to_string(v) + " at t = " + std::to_string(trace.t[k]) +
@@ -192,10 +229,13 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
   const auto start = std::chrono::steady_clock::now();
   FalsificationResult result;
   result.ran = true;
-  result.method = "Halton starts in Ω_c (points of the ellipsoid {W ≤ c} ⊇ Ω_c pulled along their "
-                  "ray into {V ≤ c}), simulated without saturation for first_horizon, then 4× "
-                  "longer up to the horizon until V ≤ ratio·V(0), V non-increasing all along; "
-                  " V̇ on a Halton sample of D ∩ N refined by a pattern search";
+  result.method = std::string(
+                      "Halton starts in Ω_c (points of the ellipsoid {W ≤ c} ⊇ Ω_c "
+                      "pulled along their ray into {V ≤ c}), simulated in ") +
+                  (options.loop ? "the config's loop" : "the ideal loop (no saturation)") +
+                  " for first_horizon, then 4× longer up to the horizon until V ≤ ratio·V(0), V "
+                  "non-increasing all along where V is the theorem's Lyapunov function; V̇ on a "
+                  "Halton sample of D ∩ N refined by a pattern search";
   const int n = robot.dof();
   const auto controller = controllers::MakeController(spec, robot);
   // x = L⁻ᵀ u √(2c) maps the unit ball onto {W ≤ c}, W = ½ xᵀ P x, P = L Lᵀ.
@@ -304,12 +344,14 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
   FalsificationResult result;
   result.ran = true;
   const PdFamilyLaw& law = *theorem.pd_law;
-  const bool lyapunov = law.gravity_compensation && law.exact_gravity;
-  result.method = std::string("Halton initial errors in [−b, b]ⁿ from rest, simulated without "
-                              "saturation; ") +
-                  (lyapunov ? "V = ½q̇ᵀMq̇ + U(K_p, q̃) must not increase and must fall to "
-                              "ratio·V(0)"
-                            : "the final error must lie within the steady-state bound");
+  const std::optional<Eigen::VectorXd>& band = options.steady_state_band;
+  const bool lyapunov = !band && law.gravity_compensation && law.exact_gravity;
+  result.method = std::string("Halton initial errors in [−b, b]ⁿ from rest, simulated in ") +
+                  (options.loop ? "the config's loop; " : "the ideal loop (no saturation); ") +
+                  (band       ? "the final error must lie within the rest band"
+                   : lyapunov ? "V = ½q̇ᵀMq̇ + U(K_p, q̃) must fall to ratio·V(0), and must not "
+                                "increase where V is the theorem's Lyapunov function"
+                              : "the final error must lie within the steady-state bound");
   const int n = robot.dof();
   const auto controller = controllers::MakeController(spec, robot);
   const auto potential = [&](const Eigen::VectorXd& e) {
@@ -332,26 +374,38 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     const Eigen::VectorXd e0 =
         options.pd_error_box * (2.0 * analysis::HaltonPoint(k + 1, n).array() - 1.0).matrix();
     const analysis::Task task = analysis::SetpointTask(q_d, horizon, q_d - e0);
-    const analysis::SimulatorOptions ideal = IdealLoop(n, horizon / 400.0);
-    const analysis::SimulationTrace trace = analysis::Simulate(robot, *controller, task, ideal);
+    const analysis::SimulationTrace trace = analysis::Simulate(
+        robot, *controller, task, SimulatedLoop(options, robot, horizon / 400.0));
     Eigen::VectorXd x0(2 * n);
     x0 << e0, Eigen::VectorXd::Zero(n);
     const int last = trace.samples() - 1;
     const Eigen::VectorXd e_end = q_d - trace.q.col(last);
+    const double no_decay = std::numeric_limits<double>::quiet_NaN();  // no V to follow
+    if (band) {
+      for (int i = 0; i < n; ++i) {
+        if (std::abs(e_end[i]) > (*band)[i] * (1.0 + 1e-6) + 1e-9)
+          return {Counterexample{"error outside the rest band", step, x0, std::abs(e_end[i]),
+                                 "|q̃_" + std::to_string(i + 1) +
+                                     "(T)| = " + std::to_string(std::abs(e_end[i])) + " rad > " +
+                                     std::to_string((*band)[i]) + " rad"},
+                  no_decay, horizon};
+      }
+      return {std::nullopt, no_decay, horizon};
+    }
     if (lyapunov) {
+      const bool follows_v = FollowsTheoremV(options, robot, trace);
       const double v0 = potential(e0);
       double v_previous = v0, v = v0;
       for (int j = 0; j <= last; ++j) {
         const Eigen::VectorXd q = trace.q.col(j), qd = trace.qd.col(j);
         v = 0.5 * qd.dot(models::Inertia(robot, q) * qd) + potential(q_d - q);
-        if (v > v_previous + options.v_tolerance * std::max(v0, 1e-12))
+        if (follows_v && v > v_previous + options.v_tolerance * std::max(v0, 1e-12))
           return {Counterexample{"V increased", step, x0, v - v_previous,
                                  "V rose at t = " + std::to_string(trace.t[j]) + " s"}};
         v_previous = std::min(v, v_previous);
       }
       return Judged(v0, v, horizon, step, x0, options);
     }
-    const double no_decay = std::numeric_limits<double>::quiet_NaN();  // no V to follow
     if (theorem.pd && theorem.pd->steady_state_error_bound) {
       const Eigen::VectorXd& bound = *theorem.pd->steady_state_error_bound;
       for (int i = 0; i < n; ++i) {
@@ -363,7 +417,8 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     }
     return {std::nullopt, no_decay, horizon};
   };
-  // The steady-state bound is a statement about t → ∞: its runs use the whole horizon.
+  // The steady-state bound and the band are statements about t → ∞: their runs use the whole
+  // horizon.
   const auto run = [&](int k) {
     if (!lyapunov) return attempt(k, options.horizon);
     return WithGrowingHorizon(options, [&](double horizon) { return attempt(k, horizon); });

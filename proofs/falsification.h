@@ -1,9 +1,13 @@
 #pragma once
 /// @file
 /// Trying to break a certificate (issue 5): the papers' proofs and our code can both be wrong.
-/// Initial states sampled in the certified region are simulated in closed loop (analysis::Simulate,
-/// continuous time, no saturation, no friction, the robot itself as the plant) and must converge
-/// with V non-increasing; and V̇ is searched for a positive value where the theorem says V̇ ≤ 0.
+/// Initial states sampled in the certified region are simulated in closed loop (analysis::Simulate)
+/// and must converge; and V̇ is searched for a positive value where the theorem says V̇ ≤ 0. The
+/// loop simulated is the config's (FalsificationOptions::loop: its sampling, velocity estimator,
+/// encoder, saturation, plant and friction), or the ideal loop of the theorems when none is
+/// given. V must be non-increasing along a run only where V is the theorem's Lyapunov function:
+/// a continuous loop with exact q and q̇, the plant = the robot, no Coulomb friction, and no
+/// torque clipped along the run.
 ///
 /// The V̇ search is a dense deterministic Halton sample of D ∩ N plus a local pattern search
 /// from the best points (not Ipopt: V̇ is evaluated by differences of V along the field, and a
@@ -16,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "analysis/simulator.h"
 #include "controllers/controller_config.h"
 #include "models/robot_model.h"
 #include "proofs/controller_theorems.h"
@@ -37,6 +42,12 @@ struct FalsificationOptions {
   /// V may rise by this fraction of V(0) between samples (integrator and quadrature error).
   double v_tolerance{1e-6};
   double pd_error_box{M_PI / 2};  ///< PD family: initial errors q̃(0) in [−b, b]ⁿ, from rest [rad]
+  /// The loop simulated; empty: the ideal loop (continuous time, exact q and q̇, no saturation,
+  /// no friction, the plant = the robot). Its output_period and trace_stride are chosen here.
+  std::optional<analysis::SimulatorOptions> loop;
+  /// PD family: the final error must lie in |q̃_i(T)| ≤ band_i, T = horizon (the rest band of a
+  /// loop with Coulomb friction or quantisation) [rad].
+  std::optional<Eigen::VectorXd> steady_state_band;
 };
 
 /// A state that breaks the certificate.
@@ -70,9 +81,10 @@ FalsificationResult FalsifyMeza(const MezaLaw& law, const MezaRegion& region,
                                 const std::vector<Eigen::VectorXd>& setpoints,
                                 const FalsificationOptions& options);
 
-/// Samples a box of initial errors from rest for a PD-family law; V = ½q̇ᵀMq̇ + U(K_p, q̃) must
-/// not increase when the gravity compensation is exact; otherwise the final error must lie
-/// within the steady-state bound when there is one.
+/// Samples a box of initial errors from rest for a PD-family law. With options.steady_state_band
+/// the final error must lie in the band; else with exact gravity compensation V = ½q̇ᵀMq̇ +
+/// U(K_p, q̃) must fall to ratio·V(0) (and not increase, see the file comment); otherwise the
+/// final error must lie within the steady-state bound when there is one.
 FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
                                     const controllers::ControllerSpec& spec,
                                     const models::RobotModel<double>& robot,
