@@ -32,7 +32,18 @@ constexpr double kDeg = 180.0 / M_PI;
 void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
   std::string verdict = proofs::ToString(c.verdict);
   for (char& ch : verdict) ch = static_cast<char>(std::toupper(ch));
-  out << verdict << ": " << c.reason << "\n";
+  out << verdict << " for the loop: " << c.loop.Summary() << ": " << c.reason << "\n";
+  if (c.ideal_loop)
+    out << "ideal loop (continuous, measured q and q̇, no friction, the plant = the model): "
+        << proofs::ToString(c.ideal_loop->verdict) << ": " << c.ideal_loop->reason << "\n";
+  for (const auto& o : c.loop_check.necessary)
+    out << "  loop: " << o.id << " " << proofs::ToString(o.status) << " (" << o.statement << ")"
+        << (o.message.empty() ? "" : ": " + o.message) << "\n";
+  if (const auto& band = c.loop_check.steady_state_band) {
+    out << "rest band (deg):";
+    for (Eigen::Index i = 0; i < band->size(); ++i) out << " " << (*band)[i] * 180.0 / M_PI;
+    out << "\n";
+  }
   out << "theorem: " << c.theorem.theorem << "\n";
   int holds = 0, total = 0;
   for (const auto& o : c.theorem.obligations) {

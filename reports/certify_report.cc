@@ -34,11 +34,18 @@ std::string OptionalNumber(const std::optional<double>& x, double scale = 1.0) {
 
 // ---- the sections, in the order ----
 
+// The verdict and the loop it is about, e.g. "CERTIFIED for the loop: continuous time, …".
+std::string VerdictForLoop(const proofs::Certificate& c) {
+  return Upper(proofs::ToString(c.verdict)) + " for the loop: " + c.loop.Summary();
+}
+
 std::string Headline(const CertifyRecord& record) {
   const proofs::Certificate& c = record.certificate;
-  if (c.theorem.kind == proofs::TheoremKind::kNone || c.theorem.obligations.empty())
-    return Upper(proofs::ToString(c.verdict)) + " — " + c.reason;
-  std::string line = Upper(proofs::ToString(c.verdict)) + " — " + c.theorem.theorem;
+  // A verdict a loop check decided, after the theorem's obligations held: its reason.
+  if (c.theorem.kind == proofs::TheoremKind::kNone || c.theorem.obligations.empty() ||
+      c.decided_by_loop)
+    return VerdictForLoop(c) + " — " + c.reason;
+  std::string line = VerdictForLoop(c) + " — " + c.theorem.theorem;
   if (c.verdict == proofs::Verdict::kRefuted && c.falsification && c.falsification->counterexample)
     return line + ": counterexample (" + c.falsification->counterexample->kind + ")";
   if (const auto o = DecidingObligation(c)) {

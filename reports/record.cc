@@ -75,6 +75,24 @@ double RelativeMargin(const proofs::Obligation& o) {
   return o.margin / scale;
 }
 
+// The loop the verdict is about, as plain fields (SI, the period in seconds).
+nlohmann::json LoopJson(const proofs::LoopDescription& loop) {
+  return {{"summary", loop.Summary()},
+          {"control_period", Number(loop.control_period)},
+          {"saturated", loop.saturated},
+          {"gravity", loop.gravity},
+          {"velocity", loop.velocity},
+          {"filter", loop.velocity == "measured" || loop.velocity == "backward-difference"
+                         ? nlohmann::json(nullptr)
+                         : nlohmann::json{{"a", Number(loop.filter_a)},
+                                          {"gain", Number(loop.filter_gain)}}},
+          {"viscous_friction", List(loop.viscous_friction)},
+          {"coulomb_friction", List(loop.coulomb_friction)},
+          {"encoder_counts", loop.encoder_counts},
+          {"plant_mass_scale", Number(loop.plant_mass_scale)},
+          {"plant_payload_mass", Number(loop.plant_payload_mass)}};
+}
+
 }  // namespace
 
 nlohmann::json ToJson(const proofs::Obligation& o) {
@@ -141,6 +159,19 @@ nlohmann::json ToJson(const CertifyRecord& record) {
   if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound)
     j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
   j["falsification"] = FalsificationJson(c.falsification);
+  j["loop"] = LoopJson(c.loop);
+  nlohmann::json hypotheses = nlohmann::json::array(), necessary = nlohmann::json::array();
+  for (const auto& o : c.loop_check.hypotheses) hypotheses.push_back(ToJson(o));
+  for (const auto& o : c.loop_check.necessary) necessary.push_back(ToJson(o));
+  j["loop_hypotheses"] = hypotheses;
+  j["loop_necessary_conditions"] = necessary;
+  j["rest_band_deg"] = nullptr;
+  if (const auto& band = c.loop_check.steady_state_band)
+    j["rest_band_deg"] = {{"bound", List(*band * kDeg)},
+                          {"statement", c.loop_check.band_statement}};
+  j["ideal_loop"] = nullptr;
+  if (const auto& ideal = c.ideal_loop)
+    j["ideal_loop"] = {{"verdict", proofs::ToString(ideal->verdict)}, {"reason", ideal->reason}};
   j["bounds"] = record.bounds ? ToJson(*record.bounds) : nlohmann::json(nullptr);
   return j;
 }

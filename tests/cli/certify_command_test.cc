@@ -219,5 +219,23 @@ TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {
   EXPECT_THAT(xml, HasSubstr("<failure"));
 }
 
+TEST(CertifyCommand, SampledLoopIsNamedOnTheFirstLineAndTheRecordKeepsTheIdealLoop) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r = Certify("tests/data/certify/loop-sampled-fast.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_EQ(r["verdict"], "refuted");
+  EXPECT_THAT(out.substr(0, out.find('\n')),
+              HasSubstr("REFUTED for the loop: sampled (T = 0.005 s, zero-order hold)"));
+  EXPECT_EQ(r["loop"]["control_period"], 0.005);
+  EXPECT_EQ(r["loop"]["velocity"], "measured");
+  EXPECT_EQ(r["ideal_loop"]["verdict"], "certified");
+  bool found = false;
+  for (const auto& o : r["loop_necessary_conditions"])
+    if (o["name"] == "loop.sampled_spectral_radius") found = o["status"] == "fails";
+  EXPECT_TRUE(found);
+}
+
 }  // namespace
 }  // namespace robocert
