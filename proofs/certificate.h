@@ -13,6 +13,7 @@
 #include "models/robot_model.h"
 #include "proofs/controller_theorems.h"
 #include "proofs/falsification.h"
+#include "proofs/loop_hypotheses.h"
 #include "proofs/meza_region.h"
 
 namespace robocert::proofs {
@@ -28,8 +29,20 @@ enum class Verdict {
 /// "certified", "rejected", "refuted" or "inconclusive".
 std::string ToString(Verdict verdict);
 
-struct Certificate {
+/// What the theorem's own loop (continuous, exact q and q̇, no friction, the plant = the model,
+/// unsaturated) gets, kept beside the verdict of a config whose loop differs.
+struct IdealLoopVerdict {
   Verdict verdict{Verdict::kInconclusive};
+  std::string reason;
+};
+
+struct Certificate {
+  /// About the config's loop (`loop`): a deciding loop hypothesis that fails rejects it, a
+  /// necessary condition of the loop that fails refutes it.
+  Verdict verdict{Verdict::kInconclusive};
+  LoopDescription loop;         ///< the loop the verdict is about
+  LoopCheck loop_check;         ///< the theorem's loop hypotheses on that loop
+  bool decided_by_loop{false};  ///< the verdict is a loop check's, the theorem's obligations held
   ControllerTheorem theorem;
   std::optional<MezaRegion> region;  ///< Meza only, when the obligations hold
   std::optional<FalsificationResult> falsification;
@@ -40,12 +53,16 @@ struct Certificate {
   /// The box holds every position the state can reach (one period of each revolute joint), so
   /// global statements may rest on its bounds.
   bool bounds_every_position{false};
+  /// The ideal loop's verdict when the config's loop is not the ideal one (its falsification
+  /// simulated only when the config's loop is not certified).
+  std::optional<IdealLoopVerdict> ideal_loop;
 };
 
-/// Runs the pipeline on a parsed config with `bounds`. The task's set-points are the regulation
-/// problems (each step its own). Local statements (Meza's D and Ω_c) are confined to the box of
-/// the bounds; global ones (the PD family) are inconclusive unless that box holds every
-/// reachable position (models/reachable_box.h).
+/// Runs the pipeline on a parsed config with `bounds`, for the loop the config describes
+/// (simulation:). The task's set-points are the regulation problems (each step its own). Local
+/// statements (Meza's D and Ω_c) are confined to the box of the bounds; global ones (the PD
+/// family) are inconclusive unless that box holds every reachable position
+/// (models/reachable_box.h).
 Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds);
 
 /// Joint-space bounds over a box, e.g. analysis::CachedJointSpaceBounds with the run's options.
