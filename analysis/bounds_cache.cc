@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/input_error.h"
+#include "models/text_file.h"
 
 namespace robocert::analysis {
 
@@ -257,15 +258,19 @@ JointSpaceBounds CachedJointSpaceBounds(const models::RobotModel<double>& robot,
   const std::filesystem::path path = BoundsCachePath(directory, key);
   std::string why = "no entry";
   if (cache.read) {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      std::stringstream text;
-      text << in.rdbuf();
-      if (std::optional<JointSpaceBounds> hit = DeserializeBounds(text.str(), key)) {
-        hit->cache_message = "cache: hit " + path.string();
-        return *std::move(hit);
+    // The shared reader refuses a FIFO or a device planted at the entry's path, unopened.
+    std::error_code missing;
+    if (std::filesystem::exists(path, missing)) {
+      try {
+        const std::string text = models::ReadTextFile(path.string(), "a cache entry");
+        if (std::optional<JointSpaceBounds> hit = DeserializeBounds(text, key)) {
+          hit->cache_message = "cache: hit " + path.string();
+          return *std::move(hit);
+        }
+        why = "invalid or stale entry replaced";
+      } catch (const InputError& e) {
+        why = "unreadable entry (" + e.found() + ") replaced";
       }
-      why = "invalid or stale entry replaced";
     }
   }
   JointSpaceBounds b = ComputeJointSpaceBounds(robot, box, options, progress);

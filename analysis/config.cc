@@ -23,30 +23,70 @@ using models::YamlField;
 const std::vector<std::string> kTopLevelKeys = {"robot",      "units",   "controller", "task",
                                                 "simulation", "metrics", "description", "certify"};
 
-models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& base_directory) {
-  const std::string name = field.String("a robot: a catalog name or a .yaml/.urdf path");
-  for (const std::string& known : models::CatalogNames()) {
-    if (name == known) return models::LoadRobot(name);
+/// The robot a config names as it wrote it: the plain string, or the mapping's `urdf`.
+std::string RobotNameOrPath(const YamlField& field) {
+  if (!field.IsMap()) return field.String("a robot: a catalog name or a .yaml/.urdf path");
+  field.ExpectMap({"urdf", "base_link", "tip_link", "fixed_positions"});
+  return field.Required("urdf").String("the path of a .urdf file");
+}
+
+/// `robot: {urdf: PATH, base_link:, tip_link:, fixed_positions: {joint: position}}`: the chain
+/// options, named as the config spells them. Fixed positions of revolute joints are in the
+/// config's angle units, of prismatic joints in metres.
+models::UrdfOptions ReadChainOptions(const YamlField& field, double rad_per) {
+  models::UrdfOptions options;
+  const std::string key = field.path();
+  options.names = {key + ".base_link", key + ".tip_link", key + ".fixed_positions"};
+  options.angle_unit = rad_per;
+  if (!field.IsMap()) return options;
+  if (auto f = field.Optional("base_link")) options.base_link = f->String("a link name");
+  if (auto f = field.Optional("tip_link")) options.tip_link = f->String("a link name");
+  if (auto f = field.Optional("fixed_positions")) {
+    for (const auto& [joint, value] : f->Entries()) {
+      options.fixed_positions[joint] =
+          value.Number("a joint position (config angle units, or m for a prismatic joint)");
+    }
   }
-  const std::filesystem::path path(name);
-  const std::string extension = path.extension().string();
-  if (extension != ".yaml" && extension != ".yml" && extension != ".urdf") {
+  return options;
+}
+
+models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& base_directory,
+                                     double rad_per) {
+  const std::string name = RobotNameOrPath(field);
+  models::RobotSpec spec;
+  spec.urdf = ReadChainOptions(field, rad_per);
+  for (const std::string& known : models::CatalogNames()) {
+    if (name == known && !field.IsMap()) {
+      spec.name_or_path = name;
+      return models::LoadRobotSpec(spec).robot;
+    }
+  }
+  const YamlField path_field = field.IsMap() ? field.Required("urdf") : field;
+  if (field.IsMap() && !models::IsUrdfPath(name)) {
+    path_field.Fail("a robot file ending in .urdf", path_field.Describe());
+  }
+  if (!models::HasRobotFileExtension(name)) {
     std::string names;
     for (const std::string& known : models::CatalogNames()) {
       if (!names.empty()) names.append(", ");
       names.append(known);
     }
-    field.Fail("a built-in robot (" + names + ") or a robot file ending in .yaml, .yml or .urdf",
-               field.Describe());
+    path_field.Fail(
+        "a built-in robot (" + names + ") or a robot file ending in .yaml, .yml or .urdf",
+        path_field.Describe());
   }
+  const std::filesystem::path path(name);
   const std::filesystem::path resolved =
       path.is_absolute() ? path : std::filesystem::path(base_directory) / path;
-  if (!std::filesystem::exists(resolved)) {
+  // With an error (a path component too long, say) the reader says what is wrong.
+  std::error_code error;
+  if (!std::filesystem::exists(resolved, error) && !error) {
     std::string found = resolved.string();
     found.append(" does not exist");
-    field.Fail("an existing robot file", found);
+    path_field.Fail("an existing robot file", found);
   }
-  return models::LoadRobot(resolved.string());
+  spec.name_or_path = resolved.string();
+  return models::LoadRobotSpec(spec).robot;
 }
 
 Eigen::VectorXd Angles(const YamlField& field, int n, double rad_per, const std::string& what) {
@@ -236,8 +276,8 @@ Config ParseConfig(const std::string& text, const std::string& source,
   const double rad_per = controllers::RadiansPer(config.units);
   if (auto f = root.Optional("description")) f->String("a description", true);
   const YamlField robot = root.Required("robot");
-  config.robot_name = robot.String("a robot name or path");
-  config.robot = ReadRobot(robot, base_directory);
+  config.robot_name = RobotNameOrPath(robot);
+  config.robot = ReadRobot(robot, base_directory, rad_per);
   const int n = config.robot.dof();
   config.controller = controllers::ParseControllerSpec(root.Required("controller"), config.units, n);
   config.task = ReadTask(root.Required("task"), n, rad_per, units);

@@ -48,4 +48,23 @@ CLI::Validator NonEmpty() {
       "NONEMPTY");
 }
 
+void AddRobotArguments(CLI::App* command, models::RobotSpec* spec) {
+  std::string names;
+  for (const std::string& name : models::CatalogNames())
+    names += (names.empty() ? "" : ", ") + name;
+  command
+      ->add_option("ROBOT", spec->name_or_path,
+                   "catalog name (" + names + ") or a .yaml/.urdf file")
+      ->required();
+  command
+      ->add_option("--base-link", spec->urdf.base_link,
+                   "URDF only: the chain's first link, fixed to the ground (default: the root)")
+      ->check(NonEmpty());
+  command
+      ->add_option("--tip-link", spec->urdf.tip_link,
+                   "URDF only: the chain's last link (default: the only branch carrying mass)")
+      ->check(NonEmpty());
+  spec->urdf.names = {"--base-link", "--tip-link", "fixed_positions"};
+}
+
 }  // namespace robocert::cli

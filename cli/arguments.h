@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
+#include "models/catalog.h"
+
 namespace robocert::cli {
 
 /// Parses "a,b,c" into a vector of finite numbers. Throws InputError naming `option` (e.g.
@@ -22,5 +24,9 @@ double AngleUnitToRadians(const std::string& units, const std::string& option);
 /// Rejects an empty value: for the options whose absence means "default" or "do not write",
 /// `--json "$OUT"` with OUT unset must be an error (exit 2), not a silently skipped record.
 CLI::Validator NonEmpty();
+
+/// Adds the ROBOT positional (a catalog name or a .yaml/.urdf file) and the URDF chain options
+/// --base-link and --tip-link to `command`, filling `spec`, which must outlive the parse.
+void AddRobotArguments(CLI::App* command, models::RobotSpec* spec);
 
 }  // namespace robocert::cli

@@ -123,14 +123,14 @@ void PrintTable(const analysis::JointSpaceBounds& b) {
 void AddBoundsCommand(CLI::App& app, int* exit_code) {
   auto* command = app.add_subcommand("bounds", "Enclosures of joint-space extremes (gravity, inertia, Coriolis constants)");
   struct Arguments {
-    std::string robot;
+    models::RobotSpec robot;
     std::string box;
     analysis::BoundsOptions options;
     bool json{false};
     bool no_cache{false};
   };
   auto arguments = std::make_shared<Arguments>();
-  command->add_option("ROBOT", arguments->robot, "catalog name or .yaml/.urdf file")->required();
+  AddRobotArguments(command, &arguments->robot);
   command->add_option("--box", arguments->box, "joint box \"lo,hi;lo,hi;...\" [rad or m]; default: the joint limits, [−π, π] for unlimited revolute joints")->check(NonEmpty());
   command->add_option("--rel-gap", arguments->options.rel_gap, "target relative gap of every enclosure")->capture_default_str();
   command->add_option("--time-limit", arguments->options.time_limit, "budget of the branch-and-bound searches [s]")->capture_default_str();
@@ -140,7 +140,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
   command->add_flag("--no-cache", arguments->no_cache, "compute even when a cached result exists");
   command->add_flag("--polish", arguments->options.polish, "after a search settles, raise its attained side by one Ipopt solve per bound");
   command->callback([arguments, exit_code] {
-    const models::RobotModel<double> robot = models::LoadRobot(arguments->robot);
+    const models::RobotModel<double> robot = models::LoadRobotSpec(arguments->robot).robot;
     const models::JointBox box = arguments->box.empty() ? models::DefaultJointBox(robot)
                                                         : analysis::ParseJointBox(arguments->box, "--box");
     if (const std::string message = analysis::Validate(arguments->options); !message.empty())

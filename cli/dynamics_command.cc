@@ -17,7 +17,7 @@ namespace robocert::cli {
 namespace {
 
 struct DynamicsArguments {
-  std::string robot;
+  models::RobotSpec robot;
   std::string q;
   std::string qd;
   std::string units{"rad"};
@@ -25,7 +25,7 @@ struct DynamicsArguments {
 };
 
 void Run(const DynamicsArguments& args) {
-  const models::RobotModel<double> robot = models::LoadRobot(args.robot);
+  const models::RobotModel<double> robot = models::LoadRobotSpec(args.robot).robot;
   const int n = robot.dof();
   const double to_rad = AngleUnitToRadians(args.units, "--units");
   // Angles (revolute joints) scale with the unit; prismatic coordinates are always metres.
@@ -60,7 +60,7 @@ void Run(const DynamicsArguments& args) {
 void AddDynamicsCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = app.add_subcommand("dynamics", "Print M(q), C(q, q̇) and g(q) at a state");
   auto args = std::make_shared<DynamicsArguments>();
-  command->add_option("ROBOT", args->robot, "catalog name or a .yaml/.urdf file")->required();
+  AddRobotArguments(command, &args->robot);
   command->add_option("--q", args->q, "joint positions, comma-separated (one per joint)")
       ->required();
   command->add_option("--qd", args->qd, "joint velocities, comma-separated (default zero)")->check(NonEmpty());

@@ -1,10 +1,11 @@
-/// `robocert model ROBOT [--json]`: what robocert knows about a robot.
+/// `robocert model ROBOT [--base-link L] [--tip-link L] [--json]`: what robocert knows about a robot.
 
 #include <iomanip>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/json_eigen.h"
 #include "models/catalog.h"
@@ -15,7 +16,16 @@ namespace {
 using models::JointType;
 using models::RobotModel;
 
-nlohmann::json ModelJson(const RobotModel<double>& robot) {
+/// For a URDF: the links the chain runs between and how the tip was chosen; null otherwise.
+nlohmann::json ChainJson(const models::LoadedRobot& loaded) {
+  if (!loaded.from_urdf) return nullptr;
+  return {{"base_link", loaded.base_link},
+          {"tip_link", loaded.tip_link},
+          {"tip_choice", models::ToString(loaded.tip_choice)}};
+}
+
+nlohmann::json ModelJson(const models::LoadedRobot& loaded) {
+  const RobotModel<double>& robot = loaded.robot;
   nlohmann::json joints = nlohmann::json::array();
   for (int i = 0; i < robot.dof(); ++i) {
     const models::Joint<double>& j = robot.joints[i];
@@ -46,6 +56,8 @@ nlohmann::json ModelJson(const RobotModel<double>& robot) {
           {"gravity", ToJson(robot.gravity)},
           {"total_mass", total_mass},
           {"tool_xyz", ToJson(robot.p_LT)},
+          {"tool_rotation", ToJson(robot.R_LT)},
+          {"chain", ChainJson(loaded)},
           {"joints", joints}};
 }
 
@@ -60,7 +72,7 @@ std::string Limit(double lower, double upper, JointType type) {
 }
 
 std::string Number(double x, const char* unit) {
-  if (!std::isfinite(x)) return "-";
+  if (!std::isfinite(x)) return "unlimited";
   std::ostringstream out;
   out << std::setprecision(4) << x << " " << unit;
   return out.str();
@@ -74,12 +86,17 @@ std::string Pad(const std::string& text, std::size_t width) {
   return text + std::string(columns < width ? width - columns : 1, ' ');
 }
 
-void PrintModel(const RobotModel<double>& robot) {
+void PrintModel(const models::LoadedRobot& loaded) {
+  const RobotModel<double>& robot = loaded.robot;
   double total_mass = 0.0;
   for (const auto& link : robot.links) total_mass += link.mass;
   std::cout << robot.name << " (" << robot.source << ", model " << models::ModelHash(robot)
-            << ")\n"
-            << robot.dof() << " joints, moving mass " << total_mass << " kg, gravity ["
+            << ")\n";
+  if (loaded.from_urdf) {
+    std::cout << "chain from base link " << loaded.base_link << " to tip link " << loaded.tip_link
+              << " (tip: " << models::ToString(loaded.tip_choice) << ")\n";
+  }
+  std::cout << robot.dof() << " joints, moving mass " << total_mass << " kg, gravity ["
             << robot.gravity.transpose() << "] m/s²\n\n";
   std::cout << Pad("#", 4) << Pad("joint", 20) << Pad("type", 11) << Pad("position", 24)
             << Pad("velocity", 14) << Pad("effort", 12) << Pad("link", 18) << "mass\n";
@@ -101,16 +118,12 @@ void PrintModel(const RobotModel<double>& robot) {
 
 void AddModelCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = app.add_subcommand("model", "Print a robot's joints, masses and limits");
-  auto robot_name = std::make_shared<std::string>();
+  auto spec = std::make_shared<models::RobotSpec>();
   auto json = std::make_shared<bool>(false);
-  command->add_option("ROBOT", *robot_name, "catalog name (" + [] {
-    std::string names;
-    for (const auto& n : models::CatalogNames()) names += (names.empty() ? "" : ", ") + n;
-    return names;
-  }() + ") or a .yaml/.urdf file")->required();
+  AddRobotArguments(command, spec.get());
   command->add_flag("--json", *json, "print JSON (SI units) instead of a table");
   command->callback([=] {
-    const RobotModel<double> robot = models::LoadRobot(*robot_name);
+    const models::LoadedRobot robot = models::LoadRobotSpec(*spec);
     if (*json)
       std::cout << ModelJson(robot).dump(2) << "\n";
     else

@@ -2,13 +2,25 @@
 /// @file
 /// The one exception a user should ever see: bad input, with where it is and what was expected.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
 namespace robocert {
 
+/// `text` with NUL as \0, newline, tab and carriage return as \n \t \r and every other ASCII
+/// control character as \xNN; other bytes (UTF-8 included) unchanged.
+std::string EscapedForMessage(const std::string& text);
+
+/// `text` itself when short; else its first `head` and last `tail` bytes (never splitting a
+/// UTF-8 character) around a note of how many bytes were left out.
+std::string ShortenedForMessage(const std::string& text, std::size_t head, std::size_t tail);
+
 /// Bad input (a config, a robot description, a command-line value). The message reads
-/// "FILE: FIELD: expected EXPECTED, got FOUND". The CLI catches it once and exits with code 2.
+/// "FILE: FIELD: expected EXPECTED, got FOUND", each part with control characters escaped and
+/// shortened in the middle when long (a found value shows about 80 characters), so that what
+/// the user typed can never cut the message short or flood the terminal. The accessors return
+/// the parts unchanged. The CLI catches it once and exits with code 2.
 class InputError : public std::runtime_error {
  public:
   /// @param file the file or other source (e.g. "--q", "catalog:cicese-2dof")

@@ -1,10 +1,13 @@
 #include "models/robot_urdf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
@@ -14,9 +17,14 @@
 #include "models/frame.h"
 #include "models/input_error.h"
 #include "models/text_file.h"
+#include "models/xml_nesting.h"
 
 namespace robocert::models {
 namespace {
+
+/// The longest chain read: far beyond any manipulator, and small enough that checking M(q) of
+/// the chain stays cheap even for a description built to be huge.
+constexpr int kMaxChainJoints = 64;
 
 Frame ToFrame(const urdf::Pose& pose) {
   const urdf::Rotation& r = pose.rotation;
@@ -30,11 +38,19 @@ std::string Number(double x) {
   return out.str();
 }
 
+/// The words separated by commas; long lists (a URDF may have thousands of links) show their
+/// first few and the count.
 std::string Join(const std::vector<std::string>& words) {
+  constexpr std::size_t kShown = 12;
   std::string out;
-  for (const std::string& word : words) out += (out.empty() ? "" : ", ") + word;
+  for (std::size_t k = 0; k < words.size() && k < kShown; ++k) {
+    out += (out.empty() ? "" : ", ") + words[k];
+  }
+  if (words.size() > kShown) out += ", … (" + std::to_string(words.size()) + " in all)";
   return out;
 }
+
+std::string Quoted(const std::string& name) { return "\"" + name + "\""; }
 
 std::string LinkField(const std::string& link) { return "link[" + link + "]"; }
 std::string JointField(const std::string& joint) { return "joint[" + joint + "]"; }
@@ -69,6 +85,20 @@ class HandlerScope {
 };
 
 urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std::string& source) {
+  if (xml.size() > kMaxUrdfFileBytes) {
+    throw InputError(source, "",
+                     "a URDF of at most " + std::to_string(kMaxUrdfFileBytes >> 20) + " MiB",
+                     std::to_string(xml.size()) + " bytes");
+  }
+  // The parsers read C strings: a NUL (never valid in XML) would hide the text after it.
+  if (const std::size_t nul = xml.find('\0'); nul != std::string::npos) {
+    const auto line =
+        1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw InputError(source, "line " + std::to_string(line), "XML text (no NUL characters)",
+                     "a NUL character");
+  }
+  // Both XML parsers below recurse once per nesting level.
+  CheckXmlNesting(xml, source);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
@@ -81,9 +111,13 @@ urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, const std
   const std::lock_guard<std::mutex> lock(mutex);
   CapturedUrdfErrors log;
   urdf::ModelInterfaceSharedPtr model;
-  {
+  try {
     const HandlerScope scope(&log);
     model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    // Some of urdfdom's value parsers throw instead of logging (urdf::ParseError, stream
+    // errors): about the text, so bad input like the rest.
+    throw InputError(source, "robot", "a well-formed URDF", e.what());
   }
   if (!model || !log.errors().empty()) {
     throw InputError(source, "robot", "a well-formed URDF",
@@ -131,16 +165,121 @@ LinkInertial<double> Combined(const LinkInertial<double>& a, const LinkInertial<
   out.inertia.setZero();
   for (const LinkInertial<double>* body : {&a, &b}) {
     const Eigen::Vector3d d = body->com - out.com;
-    out.inertia += body->inertia + body->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                                 d * d.transpose());
+    out.inertia += body->inertia +
+                   body->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   out.inertia = 0.5 * (out.inertia + out.inertia.transpose()).eval();
   return out;
 }
 
-/// The inertial of `link` with every link welded to it through fixed joints (on the chain or
-/// off it) merged in, in `link`'s frame.
-LinkInertial<double> WeldedInertial(const urdf::Link& link, const std::string& source) {
+/// The pose of a joint's child in its parent's frame with the joint at position q: the origin,
+/// then the motion about or along the axis. Floating and planar joints stay at their origin.
+Frame JointPose(const urdf::Joint& joint, double q, const std::string& source) {
+  const Frame X_origin = ToFrame(joint.parent_to_joint_origin_transform);
+  if (q == 0.0) return X_origin;
+  const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (!axis.allFinite() || axis.norm() == 0.0) {
+    throw InputError(source, JointField(joint.name) + ".axis", "a finite non-zero axis",
+                     Number(axis.x()) + " " + Number(axis.y()) + " " + Number(axis.z()));
+  }
+  Frame motion;
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      motion.R = Eigen::AngleAxisd(q, axis.normalized()).toRotationMatrix();
+      break;
+    case urdf::Joint::PRISMATIC:
+      motion.p = q * axis.normalized();
+      break;
+    default:
+      break;
+  }
+  return X_origin * motion;
+}
+
+/// True when URDF limits say "not set" the way exporters write it: lower = upper = 0.
+bool PositionLimitUnset(const urdf::JointLimits& limits) {
+  return limits.lower == 0.0 && limits.upper == 0.0;
+}
+
+/// The joints welded at a position other than zero, checked against the URDF: each must be a
+/// joint that moves, off the chain, with a finite value within its limits.
+class WeldedPositions {
+ public:
+  WeldedPositions(const urdf::ModelInterface& model, const UrdfOptions& options,
+                  const std::set<const urdf::Joint*>& chain_moving, const std::string& source) {
+    for (const auto& [name, value] : options.fixed_positions) {
+      const std::string field = options.names.fixed_positions + "." + name;
+      const urdf::JointConstSharedPtr joint = model.getJoint(name);
+      if (!joint) throw InputError(source, field, "the name of a joint of the URDF", Quoted(name));
+      if (chain_moving.count(joint.get()) != 0) {
+        throw InputError(source, field, "a joint off the chain (this one moves on the chain)",
+                         Quoted(name));
+      }
+      const bool revolute =
+          joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS;
+      if (!revolute && joint->type != urdf::Joint::PRISMATIC) {
+        throw InputError(source, field, "a revolute, continuous or prismatic joint",
+                         "a joint that cannot move");
+      }
+      if (!std::isfinite(value))
+        throw InputError(source, field, "a finite position", Number(value));
+      const double q = revolute ? value * options.angle_unit : value;
+      if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+          !PositionLimitUnset(*joint->limits) &&
+          (q < joint->limits->lower || q > joint->limits->upper)) {
+        throw InputError(source, field,
+                         "a position within the joint's limits [" + Number(joint->limits->lower) +
+                             ", " + Number(joint->limits->upper) + "] " + (revolute ? "rad" : "m"),
+                         Number(q) + (revolute ? " rad" : " m"));
+      }
+      positions_[joint.get()] = q;
+    }
+  }
+
+  /// The position joint `joint` is welded at [rad or m].
+  double At(const urdf::Joint& joint) const {
+    const auto found = positions_.find(&joint);
+    if (found != positions_.end()) return found->second;
+    welded_at_zero_.insert(&joint);
+    return 0.0;
+  }
+
+  /// One warning for each joint that was welded at zero although its limits exclude zero: the
+  /// pose is one the robot cannot take, and fixed_positions should say where the joint is.
+  std::vector<std::string> ZeroOutsideLimits(const std::string& source,
+                                             const std::string& option) const {
+    std::vector<std::string> warnings;
+    for (const urdf::Joint* joint : welded_at_zero_) {
+      const bool limited = joint->type != urdf::Joint::FIXED &&
+                           joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+                           !PositionLimitUnset(*joint->limits);
+      if (limited && (joint->limits->lower > 0.0 || joint->limits->upper < 0.0)) {
+        warnings.push_back(source + ": " + JointField(joint->name) +
+                           ": welded at 0, outside its limits [" + Number(joint->limits->lower) +
+                           ", " + Number(joint->limits->upper) + "]; set its position with " +
+                           option);
+      }
+    }
+    return warnings;
+  }
+
+ private:
+  std::map<const urdf::Joint*, double> positions_;
+  /// The joints At() welded at zero, in name order for deterministic warnings.
+  struct ByName {
+    bool operator()(const urdf::Joint* a, const urdf::Joint* b) const { return a->name < b->name; }
+  };
+  mutable std::set<const urdf::Joint*, ByName> welded_at_zero_;
+};
+
+/// The inertial of the body that moves with chain link `link`: the link and every link reached
+/// from it without crossing a moving joint of the chain (the rest of the chain through fixed
+/// joints, fingers, tools, links beyond the tip), each welded at its joints' positions, all in
+/// `link`'s frame.
+LinkInertial<double> BodyInertial(const urdf::Link& link,
+                                  const std::set<const urdf::Joint*>& chain_moving,
+                                  const WeldedPositions& welded, const std::string& source) {
   LinkInertial<double> total = LinkFrameInertial(link, source);
   struct Pending {
     const urdf::Link* link;
@@ -152,9 +291,9 @@ LinkInertial<double> WeldedInertial(const urdf::Link& link, const std::string& s
     stack.pop_back();
     for (std::size_t k = 0; k < current.link->child_joints.size(); ++k) {
       const urdf::Joint& joint = *current.link->child_joints[k];
-      if (joint.type != urdf::Joint::FIXED) continue;
+      if (chain_moving.count(&joint) != 0) continue;
       const urdf::Link& child = *current.link->child_links[k];
-      const Frame X = current.X * ToFrame(joint.parent_to_joint_origin_transform);
+      const Frame X = current.X * JointPose(joint, welded.At(joint), source);
       LinkInertial<double> part = LinkFrameInertial(child, source);
       part.com = X.R * part.com + X.p;
       part.inertia = X.R * part.inertia * X.R.transpose();
@@ -165,43 +304,122 @@ LinkInertial<double> WeldedInertial(const urdf::Link& link, const std::string& s
   return total;
 }
 
-std::vector<std::string> LeafNames(const urdf::ModelInterface& model) {
-  std::vector<std::string> leaves;
-  for (const auto& [name, link] : model.links_) {
-    if (link->child_links.empty()) leaves.push_back(name);
+/// The mass of each link's subtree (the link and all below it) [kg], computed in one pass from
+/// the root without recursion (a URDF may be a chain thousands of links long). A mass that is not
+/// a finite positive number counts as none here; LinkFrameInertial rejects it where it is used.
+std::map<const urdf::Link*, double> SubtreeMasses(const urdf::ModelInterface& model) {
+  std::vector<const urdf::Link*> order;  // every parent before its children
+  std::vector<const urdf::Link*> stack = {model.getRoot().get()};
+  while (!stack.empty()) {
+    const urdf::Link* link = stack.back();
+    stack.pop_back();
+    order.push_back(link);
+    for (const auto& child : link->child_links) stack.push_back(child.get());
   }
-  return leaves;
+  std::map<const urdf::Link*, double> mass;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const urdf::Link* link = *it;
+    double m = link->inertial && std::isfinite(link->inertial->mass) && link->inertial->mass > 0.0
+                   ? link->inertial->mass
+                   : 0.0;
+    for (const auto& child : link->child_links) m += mass[child.get()];
+    mass[link] = m;
+  }
+  return mass;
 }
 
-/// The joints from the root link to `tip`, base first.
-std::vector<const urdf::Joint*> ChainTo(const urdf::ModelInterface& model, const UrdfOptions& options,
-                                        const std::string& source) {
-  std::string tip = options.tip_link;
-  if (tip.empty()) {
-    const std::vector<std::string> leaves = LeafNames(model);
-    if (leaves.size() != 1) {
-      throw InputError(source, "tip_link",
-                       "a tip link to be named, since the tree branches (its leaves are " +
-                           Join(leaves) + ")",
+std::vector<std::string> LinkNames(const urdf::ModelInterface& model) {
+  std::vector<std::string> names;
+  for (const auto& entry : model.links_) names.push_back(entry.first);
+  return names;
+}
+
+const urdf::Link* NamedLink(const urdf::ModelInterface& model, const std::string& name,
+                            const std::string& option, const std::string& source) {
+  const urdf::LinkConstSharedPtr link = model.getLink(name);
+  if (!link) {
+    throw InputError(source, option, "a link of the URDF (" + Join(LinkNames(model)) + ")",
+                     Quoted(name));
+  }
+  return link.get();
+}
+
+/// The tip found from `base` by mass (see ReadRobotUrdf), and how.
+std::pair<const urdf::Link*, TipChoice> TipByMass(const urdf::ModelInterface& model,
+                                                  const urdf::Link* base,
+                                                  const UrdfOptions& options,
+                                                  const std::string& source) {
+  const std::map<const urdf::Link*, double> mass = SubtreeMasses(model);
+  const urdf::Link* link = base;
+  bool branched = false;
+  while (!link->child_links.empty()) {
+    std::vector<std::size_t> massive;
+    for (std::size_t k = 0; k < link->child_links.size(); ++k) {
+      if (mass.at(link->child_links[k].get()) > 0.0) massive.push_back(k);
+    }
+    branched = branched || link->child_links.size() > 1;
+    if (massive.size() > 1) {
+      std::vector<std::string> parts;
+      for (const std::size_t k : massive) {
+        const urdf::Link* child = link->child_links[k].get();
+        std::ostringstream part;
+        part << child->name << " (" << std::setprecision(6) << mass.at(child) << " kg)";
+        parts.push_back(part.str());
+      }
+      throw InputError(source, options.names.tip_link,
+                       "a tip link to be named, since the tree branches at " + link->name +
+                           " into more than one part carrying mass: " + Join(parts),
                        "none");
     }
-    tip = leaves.front();
+    if (massive.size() == 1) {
+      link = link->child_links[massive.front()].get();
+    } else if (link->child_links.size() == 1 &&
+               link->child_joints.front()->type == urdf::Joint::FIXED) {
+      link = link->child_links.front().get();  // a massless tool frame
+    } else {
+      break;  // massless frames branch here, or a massless part moves: the chain ends
+    }
   }
-  urdf::LinkConstSharedPtr link = model.getLink(tip);
-  if (!link) {
-    std::vector<std::string> names;
-    for (const auto& entry : model.links_) names.push_back(entry.first);
-    throw InputError(source, "tip_link", "a link of the URDF (" + Join(names) + ")",
-                     "\"" + tip + "\"");
-  }
-  std::vector<const urdf::Joint*> chain;
-  for (; link->parent_joint; link = model.getLink(link->parent_joint->parent_link_name)) {
-    chain.insert(chain.begin(), link->parent_joint.get());
-  }
-  return chain;
+  const bool only_leaf = !branched && link->child_links.empty();
+  return {link, only_leaf ? TipChoice::kOnlyLeaf : TipChoice::kOnlyMassive};
 }
 
-Joint<double> MovingJoint(const urdf::Joint& in, const Frame& X_PJ, const std::string& source) {
+/// The joints from `base` down to `tip`, base first.
+std::vector<const urdf::Joint*> ChainBetween(const urdf::ModelInterface& model,
+                                             const urdf::Link* base, const urdf::Link* tip,
+                                             const UrdfOptions& options,
+                                             const std::string& source) {
+  std::vector<const urdf::Joint*> chain;
+  for (const urdf::Link* link = tip; link != base;) {
+    if (!link->parent_joint) {
+      throw InputError(source, options.names.tip_link, "a link below the base link " + base->name,
+                       Quoted(tip->name));
+    }
+    chain.push_back(link->parent_joint.get());
+    link = model.getLink(link->parent_joint->parent_link_name).get();
+  }
+  if (chain.empty()) {
+    throw InputError(source, options.names.tip_link, "a link below the base link " + base->name,
+                     Quoted(tip->name) + ", the base itself");
+  }
+  return {chain.rbegin(), chain.rend()};
+}
+
+/// Gravity in the base link's frame: the root frame's gravity turned through the joints above
+/// the base, welded like the links off the chain.
+Eigen::Vector3d GravityInBase(const urdf::ModelInterface& model, const urdf::Link* base,
+                              const WeldedPositions& welded, const Eigen::Vector3d& gravity_root,
+                              const std::string& source) {
+  Frame X_RB;  // pose of the base in the root frame
+  for (const urdf::Link* link = base; link->parent_joint;
+       link = model.getLink(link->parent_joint->parent_link_name).get()) {
+    X_RB = JointPose(*link->parent_joint, welded.At(*link->parent_joint), source) * X_RB;
+  }
+  return X_RB.R.transpose() * gravity_root;
+}
+
+Joint<double> MovingJoint(const urdf::Joint& in, const Frame& X_PJ, const std::string& source,
+                          std::vector<std::string>* warnings) {
   Joint<double> joint;
   joint.name = in.name;
   joint.type = in.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
@@ -213,13 +431,26 @@ Joint<double> MovingJoint(const urdf::Joint& in, const Frame& X_PJ, const std::s
                      Number(axis.x()) + " " + Number(axis.y()) + " " + Number(axis.z()));
   }
   joint.axis = axis.normalized();
+  const std::string limit = source + ": " + JointField(in.name) + ".limit: ";
   if (in.limits) {
     if (in.type != urdf::Joint::CONTINUOUS) {
-      joint.position_lower = in.limits->lower;
-      joint.position_upper = in.limits->upper;
+      if (PositionLimitUnset(*in.limits)) {
+        warnings->push_back(limit + "lower = upper = 0, read as no position limit");
+      } else {
+        joint.position_lower = in.limits->lower;
+        joint.position_upper = in.limits->upper;
+      }
     }
-    joint.velocity_limit = in.limits->velocity;
-    joint.effort_limit = in.limits->effort;
+    if (in.limits->velocity == 0.0) {
+      warnings->push_back(limit + "velocity = 0, read as no velocity limit");
+    } else {
+      joint.velocity_limit = in.limits->velocity;
+    }
+    if (in.limits->effort == 0.0) {
+      warnings->push_back(limit + "effort = 0, read as no effort limit (torque checks skipped)");
+    } else {
+      joint.effort_limit = in.limits->effort;
+    }
   }
   if (in.dynamics) {
     joint.viscous_friction = in.dynamics->damping;
@@ -256,16 +487,51 @@ std::string UrdfFieldOf(const std::string& field, const RobotModel<double>& robo
 
 }  // namespace
 
-RobotModel<double> ParseRobotUrdf(const std::string& xml, const std::string& source,
-                                  const UrdfOptions& options) {
+std::string ToString(TipChoice choice) {
+  switch (choice) {
+    case TipChoice::kNamed:
+      return "named";
+    case TipChoice::kOnlyLeaf:
+      return "the only leaf";
+    case TipChoice::kOnlyMassive:
+      return "the only branch carrying mass";
+  }
+  return "unknown";
+}
+
+UrdfChain ReadRobotUrdf(const std::string& xml, const std::string& source,
+                        const UrdfOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(xml, source);
-  RobotModel<double> robot;
+  UrdfChain out;
+  const urdf::Link* base = options.base_link.empty() ? model->getRoot().get()
+                                                     : NamedLink(*model, options.base_link,
+                                                                 options.names.base_link, source);
+  const urdf::Link* tip = nullptr;
+  if (options.tip_link.empty()) {
+    std::tie(tip, out.tip_choice) = TipByMass(*model, base, options, source);
+  } else {
+    tip = NamedLink(*model, options.tip_link, options.names.tip_link, source);
+    out.tip_choice = TipChoice::kNamed;
+  }
+  const std::vector<const urdf::Joint*> chain = ChainBetween(*model, base, tip, options, source);
+  std::set<const urdf::Joint*> chain_moving;
+  for (const urdf::Joint* joint : chain) {
+    if (joint->type != urdf::Joint::FIXED) chain_moving.insert(joint);
+  }
+  if (chain_moving.size() > kMaxChainJoints) {
+    throw InputError(source, options.names.tip_link,
+                     "a chain of at most " + std::to_string(kMaxChainJoints) + " moving joints",
+                     std::to_string(chain_moving.size()));
+  }
+  const WeldedPositions welded(*model, options, chain_moving, source);
+
+  RobotModel<double>& robot = out.robot;
   robot.name = model->getName();
   robot.source = source;
-  robot.gravity = options.gravity;
+  robot.gravity = GravityInBase(*model, base, welded, options.gravity, source);
   // X: the pose of the current chain link in the frame of the last moving link (or the base).
   Frame X;
-  for (const urdf::Joint* joint : ChainTo(*model, options, source)) {
+  for (const urdf::Joint* joint : chain) {
     const Frame X_origin = X * ToFrame(joint->parent_to_joint_origin_transform);
     switch (joint->type) {
       case urdf::Joint::FIXED:
@@ -274,8 +540,9 @@ RobotModel<double> ParseRobotUrdf(const std::string& xml, const std::string& sou
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC:
-        robot.joints.push_back(MovingJoint(*joint, X_origin, source));
-        robot.links.push_back(WeldedInertial(*model->getLink(joint->child_link_name), source));
+        robot.joints.push_back(MovingJoint(*joint, X_origin, source, &out.warnings));
+        robot.links.push_back(
+            BodyInertial(*model->getLink(joint->child_link_name), chain_moving, welded, source));
         X = Frame{};
         break;
       default:
@@ -288,15 +555,31 @@ RobotModel<double> ParseRobotUrdf(const std::string& xml, const std::string& sou
   }
   robot.R_LT = X.R;
   robot.p_LT = X.p;
+  out.base_link = base->name;
+  out.tip_link = tip->name;
+  for (std::string& warning : welded.ZeroOutsideLimits(source, options.names.fixed_positions)) {
+    out.warnings.push_back(std::move(warning));
+  }
   try {
-    return Validated(robot);
+    robot = Validated(robot);
   } catch (const InputError& e) {
     throw InputError(e.file(), UrdfFieldOf(e.field(), robot), e.expected(), e.found());
   }
+  return out;
+}
+
+RobotModel<double> ParseRobotUrdf(const std::string& xml, const std::string& source,
+                                  const UrdfOptions& options) {
+  return ReadRobotUrdf(xml, source, options).robot;
+}
+
+UrdfChain LoadUrdfChain(const std::string& path, const UrdfOptions& options) {
+  return ReadRobotUrdf(ReadTextFile(path, "a readable URDF file", kMaxUrdfFileBytes), path,
+                       options);
 }
 
 RobotModel<double> LoadRobotUrdf(const std::string& path, const UrdfOptions& options) {
-  return ParseRobotUrdf(ReadTextFile(path, "a readable URDF file"), path, options);
+  return LoadUrdfChain(path, options).robot;
 }
 
 }  // namespace robocert::models

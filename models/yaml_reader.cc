@@ -91,6 +91,20 @@ YamlField YamlField::Required(const std::string& key) const {
   return *value;
 }
 
+std::vector<std::pair<std::string, YamlField>> YamlField::Entries() const {
+  if (!node_.IsMap()) Fail("a mapping", Describe());
+  std::vector<std::pair<std::string, YamlField>> out;
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) Fail("scalar keys", "a complex key");
+    const std::string key = entry.first.Scalar();
+    const YamlField field = Child(entry.second, key);
+    if (!seen.insert(key).second) field.Fail("each key once", "\"" + key + "\" repeated");
+    out.emplace_back(key, field);
+  }
+  return out;
+}
+
 std::vector<YamlField> YamlField::Elements(std::size_t min_size) const {
   if (!node_.IsSequence()) Fail("a list", Describe());
   if (node_.size() < min_size) {

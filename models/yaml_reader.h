@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,11 @@ class YamlField {
   /// True when `key` is present.
   bool Has(const std::string& key) const { return Optional(key).has_value(); }
 
+  /// True when the node is a mapping.
+  bool IsMap() const { return node_.IsMap(); }
+  /// Requires a mapping with scalar keys, each once; its entries in the order written, named
+  /// "path.key".
+  std::vector<std::pair<std::string, YamlField>> Entries() const;
   /// Requires a sequence of at least `min_size` elements, named "path[i]".
   std::vector<YamlField> Elements(std::size_t min_size = 0) const;
   /// A plain (unquoted) finite number; `expected` says what it means ("a mass in kg").

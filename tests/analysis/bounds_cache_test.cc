@@ -3,6 +3,7 @@
 
 #include "analysis/bounds_cache.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -176,6 +177,17 @@ TEST_F(BoundsCacheTest, BadBoxIsRejectedBeforeTheCache) {
   models::JointBox box = box_;
   box.lower[0] = box.upper[0];
   EXPECT_THROW(CachedJointSpaceBounds(robot_, box, options_), InputError);
+}
+
+// A FIFO at the entry's path would block a reader that opened it: it is refused unopened,
+// computed afresh and replaced by a real entry.
+TEST_F(BoundsCacheTest, FifoAtTheEntrysPathIsReplacedWithoutBlocking) {
+  std::filesystem::create_directories(Entry().parent_path());
+  ASSERT_EQ(::mkfifo(Entry().c_str(), 0600), 0);
+  const JointSpaceBounds b = CachedJointSpaceBounds(robot_, box_, options_);
+  EXPECT_FALSE(b.from_cache);
+  EXPECT_THAT(b.cache_message, HasSubstr("unreadable entry (a FIFO"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(Entry()));
 }
 
 }  // namespace

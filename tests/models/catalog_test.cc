@@ -106,8 +106,34 @@ TEST(Catalog, LoadRobotNamesAMissingFileAndADirectory) {
 
 TEST(Catalog, LoadRobotReadsYamlAndUrdfPaths) {
   EXPECT_EQ(LoadRobot(kRobots + "cicese-2dof.yaml").source, kRobots + "cicese-2dof.yaml");
-  // iiwa14.urdf ends in two welded frames: from a path, the tip must be chosen.
-  EXPECT_THROW(LoadRobot(kRobots + "iiwa14.urdf"), InputError);
+  // iiwa14.urdf ends in two massless frames: from a path, the chain ends at link 7 where they
+  // branch (no tool offset); the catalog's iiwa14 ends at iiwa_link_ee, 0.045 m further.
+  const RobotModel<double> from_path = LoadRobot(kRobots + "iiwa14.urdf");
+  EXPECT_EQ(from_path.dof(), 7);
+  EXPECT_EQ(from_path.p_LT, Eigen::Vector3d::Zero());
+  EXPECT_LT((CatalogRobot("iiwa14").p_LT - Eigen::Vector3d(0, 0, 0.045)).norm(), 1e-16);
+}
+
+TEST(Catalog, ChainOptionsForAYamlRobotNameTheOption) {
+  RobotSpec spec;
+  spec.name_or_path = "cicese-2dof";
+  spec.urdf.names.tip_link = "--tip-link";
+  spec.urdf.tip_link = "link2";
+  try {
+    LoadRobotSpec(spec);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--tip-link");
+    EXPECT_EQ(e.file(), "catalog:cicese-2dof");
+  }
+}
+
+TEST(Catalog, ExtensionsMatchInAnyCase) {
+  EXPECT_TRUE(HasRobotFileExtension("ARM.URDF"));
+  EXPECT_TRUE(HasRobotFileExtension("arm.Yml"));
+  EXPECT_TRUE(IsUrdfPath("a/b.Urdf"));
+  EXPECT_FALSE(IsUrdfPath("arm.yaml"));
+  EXPECT_FALSE(HasRobotFileExtension("arm.urdf.txt"));
 }
 
 }  // namespace

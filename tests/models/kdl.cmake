@@ -2,3 +2,8 @@
 if(TARGET kdl_oracle_test)
   robocert_link_kdl(kdl_oracle_test)
 endif()
+# shipped_urdf_kdl_test compares the chains of branching URDFs (tests/data/urdf) with KDL's the
+# same way.
+if(TARGET shipped_urdf_kdl_test)
+  robocert_link_kdl(shipped_urdf_kdl_test)
+endif()

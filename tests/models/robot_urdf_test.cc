@@ -101,8 +101,9 @@ TEST(RobotUrdf, ContinuousJointsAreUnlimitedRevolute) {
 // revolute joints instead: held at q = 0, that chain is the same rigid body system.
 std::string WeldedArm(bool welds_as_joints) {
   const std::string weld =
-      welds_as_joints ? R"(type="revolute"><axis xyz="0.6 0 0.8"/><limit lower="-1" upper="1" effort="1" velocity="1"/>)"
-                      : R"(type="fixed">)";
+      welds_as_joints
+          ? R"(type="revolute"><axis xyz="0.6 0 0.8"/><limit lower="-1" upper="1" effort="1" velocity="1"/>)"
+          : R"(type="fixed">)";
   return R"(<?xml version="1.0"?>
 <robot name="welded">
   <link name="base"/>
@@ -128,7 +129,8 @@ std::string WeldedArm(bool welds_as_joints) {
       <inertia ixx="0.002" iyy="0.02" izz="0.02" ixy="0" ixz="0" iyz="0"/>
     </inertial>
   </link>
-  <joint name="mid" )" + weld + R"(
+  <joint name="mid" )" +
+         weld + R"(
     <parent link="l2"/><child link="l2b"/>
     <origin xyz="0.3 0.05 0" rpy="0.2 -0.4 1.0"/>
   </joint>
@@ -149,7 +151,8 @@ std::string WeldedArm(bool welds_as_joints) {
       <inertia ixx="0.004" iyy="0.001" izz="0.004" ixy="0" ixz="0" iyz="0"/>
     </inertial>
   </link>
-  <joint name="tool_mount" )" + weld + R"(
+  <joint name="tool_mount" )" +
+         weld + R"(
     <parent link="l3"/><child link="tool_body"/>
     <origin xyz="0 0.2 0" rpy="0.1 0.2 0.3"/>
   </joint>
@@ -241,12 +244,14 @@ TEST(RobotUrdf, OffChainWeldedLinkIsMergedIntoItsMovingLink) {
   EXPECT_LT((link.com - (2.0 * c1 + 1.0 * c2) / 3.0).norm(), 1e-15);
   // Rotational inertia about the link origin is additive: Σ I_k + m_k (|c_k|² 1 − c_k c_kᵀ).
   auto about_origin = [](double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I) {
-    return Eigen::Matrix3d(I + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose()));
+    return Eigen::Matrix3d(I +
+                           m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose()));
   };
   const Eigen::Matrix3d expected =
       about_origin(2.0, c1, Eigen::Vector3d(0.01, 0.01, 0.002).asDiagonal()) +
       about_origin(1.0, c2, Eigen::Vector3d(0.001, 0.003, 0.002).asDiagonal());
-  EXPECT_LT((about_origin(link.mass, link.com, link.inertia) - expected).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((about_origin(link.mass, link.com, link.inertia) - expected).cwiseAbs().maxCoeff(),
+            1e-15);
 }
 
 TEST(RobotUrdf, LinkWithoutInertialHasZeroMassNotOneKilogram) {
@@ -318,13 +323,27 @@ TEST(RobotUrdf, Iiwa14ChainEndsInTheEeFrameWithTheFileLimits) {
             1e-15);
 }
 
-TEST(RobotUrdf, BranchingTreeWithoutTipListsTheLeaves) {
+// iiwa14 ends in two massless frames welded to link 7: the reader follows the mass down to
+// link 7 and stops where only massless frames branch.
+TEST(RobotUrdf, Iiwa14WithoutTipEndsWhereOnlyMasslessFramesBranch) {
+  const UrdfChain chain = LoadUrdfChain(kRobots + "iiwa14.urdf");
+  EXPECT_EQ(chain.base_link, "base");
+  EXPECT_EQ(chain.tip_link, "iiwa_link_7");
+  EXPECT_EQ(chain.tip_choice, TipChoice::kOnlyMassive);
+  EXPECT_EQ(chain.robot.dof(), 7);
+  EXPECT_EQ(chain.robot.p_LT, Eigen::Vector3d::Zero());
+}
+
+TEST(RobotUrdf, TwoBranchesCarryingMassNeedATipAndAreListed) {
+  UrdfOptions options;
+  options.names.tip_link = "--tip-link";
   try {
-    LoadRobotUrdf(kRobots + "iiwa14.urdf");
+    LoadRobotUrdf(kBadRobots + "branching_without_tip.urdf", options);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "tip_link");
-    EXPECT_THAT(e.what(), HasSubstr("iiwa_link_ee, iiwa_link_ee_kuka"));
+    EXPECT_EQ(e.field(), "--tip-link");
+    EXPECT_THAT(e.what(), HasSubstr("branches at link1"));
+    EXPECT_THAT(e.what(), HasSubstr("link2 (1 kg), link2b (1 kg)"));
   }
 }
 
@@ -347,6 +366,187 @@ TEST(RobotUrdf, TipLinkShortensTheChain) {
   const RobotModel<double> robot = ParseRobotUrdf(kCiceseUrdf, "cicese.urdf", options);
   EXPECT_EQ(robot.dof(), 1);
   EXPECT_EQ(robot.gravity, options.gravity);
+}
+
+// A 1-DOF arm whose link carries a finger beyond the tip on a prismatic joint, welded at
+// fixed_positions (0.05 m), its joint frame turned 90° about z.
+const char* const kFingerArm = R"(<?xml version="1.0"?>
+<robot name="finger-arm">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="2"/>
+  </joint>
+  <link name="l1">
+    <inertial>
+      <origin xyz="0.1 0 0"/><mass value="2"/>
+      <inertia ixx="0.01" iyy="0.02" izz="0.03" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+  </link>
+  <joint name="finger_joint" type="prismatic">
+    <parent link="l1"/><child link="finger"/>
+    <origin xyz="0.3 0 0" rpy="0 0 1.5707963267948966"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.08" effort="20" velocity="0.2"/>
+  </joint>
+  <link name="finger">
+    <inertial>
+      <origin xyz="0.1 0 0"/><mass value="1"/>
+      <inertia ixx="0.004" iyy="0.005" izz="0.006" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+  </link>
+</robot>
+)";
+
+// The lumped link, by hand. The finger's joint frame is Rz(90°) at (0.3, 0, 0); the joint slides
+// 0.05 m along its x, which is l1's y: the finger's frame is at (0.3, 0.05, 0) and its centre at
+// (0.3, 0.05, 0) + Rz(90°)(0.1, 0, 0) = (0.3, 0.15, 0). Rz(90°) swaps the x and y moments:
+// I_finger = diag(0.005, 0.004, 0.006). Total mass 3 kg, centre (2·0.1 + 0.3, 2·0 + 0.15, 0)/3
+// = (1/6, 0.05, 0). Offsets from it: d1 = (0.1 − 1/6, −0.05, 0) = (−1/15, −0.05, 0) and
+// d2 = (0.3 − 1/6, 0.1, 0) = (2/15, 0.1, 0). Parallel axes, m (|d|² 1 − d dᵀ), planar d:
+//   Ixx = 0.01 + 0.005 + 2·0.05² + 1·0.1²                 = 0.03
+//   Iyy = 0.02 + 0.004 + 2·(1/15)² + 1·(2/15)²            = 0.024 + 6/225
+//   Izz = 0.03 + 0.006 + 2·(1/225 + 0.05²) + (4/225 + 0.1²) = 0.051 + 6/225
+//   Ixy = −2·(−1/15)(−0.05) − 1·(2/15)(0.1)               = −0.02
+TEST(RobotUrdf, LinkBeyondTheTipIsLumpedAtItsFixedPosition) {
+  UrdfOptions options;
+  options.tip_link = "l1";
+  options.fixed_positions["finger_joint"] = 0.05;
+  const UrdfChain chain = ReadRobotUrdf(kFingerArm, "finger.urdf", options);
+  ASSERT_EQ(chain.robot.dof(), 1);
+  const LinkInertial<double>& link = chain.robot.links[0];
+  EXPECT_DOUBLE_EQ(link.mass, 3.0);
+  EXPECT_LT((link.com - Eigen::Vector3d(1.0 / 6.0, 0.05, 0.0)).norm(), 1e-16);
+  Eigen::Matrix3d expected;
+  expected << 0.03, -0.02, 0.0,         //
+      -0.02, 0.024 + 6.0 / 225.0, 0.0,  //
+      0.0, 0.0, 0.051 + 6.0 / 225.0;
+  EXPECT_LT((link.inertia - expected).cwiseAbs().maxCoeff(), 1e-16);
+}
+
+TEST(RobotUrdf, FingerWeldedAtZeroWhenNoPositionIsGiven) {
+  UrdfOptions options;
+  options.tip_link = "l1";
+  const LinkInertial<double> link = ParseRobotUrdf(kFingerArm, "finger.urdf", options).links[0];
+  // Finger centre at (0.3, 0, 0) + (0, 0.1, 0): total centre (2·0.1 + 0.3, 0.1, 0)/3.
+  EXPECT_LT((link.com - Eigen::Vector3d(0.5, 0.1, 0.0) / 3.0).norm(), 1e-16);
+}
+
+TEST(RobotUrdf, BadFixedPositionsNameTheKeyAsTyped) {
+  struct Case {
+    std::string joint;
+    double value;
+    std::string expected;
+  };
+  for (const Case& c : std::vector<Case>{{"no_such_joint", 0.0, "the name of a joint"},
+                                         {"j1", 0.0, "a joint off the chain"},
+                                         {"finger_joint", 0.1, "within the joint's limits"}}) {
+    UrdfOptions options;
+    options.tip_link = "l1";
+    options.names.fixed_positions = "robot.fixed_positions";
+    options.fixed_positions[c.joint] = c.value;
+    try {
+      ParseRobotUrdf(kFingerArm, "finger.urdf", options);
+      ADD_FAILURE() << c.joint;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "robot.fixed_positions." + c.joint);
+      EXPECT_THAT(e.what(), HasSubstr(c.expected));
+    }
+  }
+}
+
+TEST(RobotUrdf, BaseAndTipMustBeLinksWithTheTipBelowTheBase) {
+  UrdfOptions options;
+  options.names = {"--base-link", "--tip-link", "fixed_positions"};
+  options.base_link = "nowhere";
+  try {
+    ParseRobotUrdf(kFingerArm, "finger.urdf", options);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--base-link");
+    EXPECT_THAT(e.what(), HasSubstr("\"nowhere\""));
+  }
+  options.base_link = "l1";
+  options.tip_link = "base";
+  try {
+    ParseRobotUrdf(kFingerArm, "finger.urdf", options);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--tip-link");
+    EXPECT_THAT(e.what(), HasSubstr("a link below the base link l1"));
+  }
+}
+
+// With the base on link l1 of the CICESE arm (its shoulder welded at 90° about y), the base's
+// z axis points along the root's x, so root gravity (0, 0, −9.81) is (9.81, 0, 0) in l1.
+TEST(RobotUrdf, GravityIsTurnedIntoTheBaseLinksFrame) {
+  UrdfOptions options;
+  options.base_link = "link1";
+  options.fixed_positions["shoulder"] = M_PI / 2;
+  const RobotModel<double> robot = ParseRobotUrdf(kCiceseUrdf, "cicese.urdf", options);
+  ASSERT_EQ(robot.dof(), 1);
+  // Ry(π/2)ᵀ (0, 0, −9.81) = (9.81, 0, 0) up to cos(π/2) ≈ 6e-17.
+  EXPECT_LT((robot.gravity - Eigen::Vector3d(9.81, 0, 0)).norm(), 1e-14);
+}
+
+// Exporters (SolidWorks' among them) write lower = upper = 0 and effort = velocity = 0 for "not
+// set": read as no limit, with one warning per joint and field.
+TEST(RobotUrdf, ExporterZeroLimitsMeanUnlimitedWithWarningsNamingTheJoints) {
+  const UrdfChain chain = LoadUrdfChain(std::string(ROBOCERT_SOURCE_DIR) +
+                                        "/tests/data/urdf/exporter_zero_limits.urdf");
+  ASSERT_EQ(chain.robot.dof(), 2);
+  for (const Joint<double>& joint : chain.robot.joints) {
+    EXPECT_TRUE(std::isinf(joint.position_lower) && std::isinf(joint.position_upper));
+    EXPECT_TRUE(std::isinf(joint.effort_limit)) << joint.name;
+    EXPECT_TRUE(std::isinf(joint.velocity_limit)) << joint.name;
+  }
+  ASSERT_EQ(chain.warnings.size(), 6u);
+  EXPECT_THAT(chain.warnings[0], HasSubstr("joint[Joint_1].limit: lower = upper = 0"));
+  EXPECT_THAT(chain.warnings[2], HasSubstr("joint[Joint_1].limit: effort = 0"));
+  EXPECT_THAT(chain.warnings[5], HasSubstr("joint[Joint_2].limit: effort = 0"));
+}
+
+// Cut after link 3, the 7-joint arm's joints 4 to 7 are welded at zero; joint 4's limits
+// [−3, −0.08] rad exclude zero, so the reader warns (once) that the pose is impossible. The
+// camera's joint, welded at zero too, has the exporters' "not set" limits: no warning.
+TEST(RobotUrdf, WeldingAtZeroOutsideTheLimitsWarnsNamingTheJoint) {
+  UrdfOptions options;
+  options.tip_link = "link_3";
+  options.names.fixed_positions = "robot.fixed_positions";
+  const UrdfChain chain = LoadUrdfChain(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/urdf/seven_axis_hand.urdf", options);
+  EXPECT_EQ(chain.robot.dof(), 3);
+  ASSERT_EQ(chain.warnings.size(), 1u);
+  EXPECT_THAT(chain.warnings[0], HasSubstr("joint[joint_4]: welded at 0, outside its limits"));
+  EXPECT_THAT(chain.warnings[0], HasSubstr("robot.fixed_positions"));
+  options.fixed_positions["joint_4"] = -1.0;
+  EXPECT_TRUE(
+      LoadUrdfChain(std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/urdf/seven_axis_hand.urdf",
+                    options)
+          .warnings.empty());
+}
+
+TEST(RobotUrdf, NestingTensOfThousandsDeepIsBadInputNotAStackOverflow) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<robot name=\"deep\">";
+  for (int k = 0; k < 40000; ++k) xml += "<a>";
+  for (int k = 0; k < 40000; ++k) xml += "</a>";
+  xml += "</robot>";
+  try {
+    ParseRobotUrdf(xml, "deep.urdf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "line 2");
+    EXPECT_THAT(e.what(), HasSubstr("nested at most 100 deep"));
+  }
+}
+
+// Comments, CDATA and attribute values containing '<' or '/>' do not count as elements.
+TEST(RobotUrdf, NestingScanSkipsCommentsCdataAndQuotedValues) {
+  std::string xml = kCiceseUrdf;
+  std::string noise;
+  for (int k = 0; k < 200; ++k) noise += "<!-- <a> --><![CDATA[<b>]]>";
+  xml.insert(xml.find("<link name=\"base\"/>"), noise + "<link name=\"base\" note=\"/> >\"/>");
+  xml.erase(xml.rfind("<link name=\"base\"/>"), std::string("<link name=\"base\"/>").size());
+  EXPECT_EQ(ParseRobotUrdf(xml, "noisy.urdf").dof(), 2);
 }
 
 struct BadFile {
@@ -382,7 +582,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"lower_above_upper.urdf", "joint[elbow].limit"},
                       BadFile{"inertia_not_positive_definite.urdf", "link[link1].inertial.inertia"},
                       BadFile{"missing_child_link.urdf", "robot"},
-                      BadFile{"zero_effort.urdf", "joint[shoulder].limit.effort"}),
+                      BadFile{"negative_effort.urdf", "joint[shoulder].limit.effort"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
       std::string name = info.param.file;
       return name.substr(0, name.find('.'));

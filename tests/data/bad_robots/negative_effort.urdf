@@ -1,12 +1,12 @@
 <?xml version="1.0"?>
-<!-- Bad robot file: the shoulder's effort limit is zero. -->
+<!-- Bad robot file: the shoulder's effort limit is negative. -->
 <robot name="bad-arm">
   <link name="base"/>
   <joint name="shoulder" type="revolute">
     <parent link="base"/>
     <child link="link1"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3" upper="3" effort="0" velocity="5"/>
+    <limit lower="-3" upper="3" effort="-5" velocity="5"/>
   </joint>
   <link name="link1">
     <inertial>
