@@ -1,5 +1,6 @@
-/// Tests of analysis/bounds_cache.h: exact round trip, hits, and recomputation of corrupt,
-/// truncated and stale entries. Every test uses its own temporary cache directory.
+/// Tests of analysis/bounds_cache.h: exact round trip, hits, recomputation of corrupt,
+/// truncated, stale and tampered entries (digest, derived sums, attained sides at their
+/// witnesses), read-only caches. Every test uses its own temporary cache directory.
 
 #include "analysis/bounds_cache.h"
 
@@ -8,11 +9,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <random>
 #include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/sha256.h"
 #include "models/input_error.h"
 #include "tests/support/test_robots.h"
 
@@ -142,7 +148,7 @@ TEST_F(BoundsCacheTest, CorruptTruncatedOrStaleEntriesAreRecomputedAndOverwritte
     Write(Entry(), bad);
     const JointSpaceBounds again = CachedJointSpaceBounds(robot_, box_, options_);
     EXPECT_FALSE(again.from_cache) << bad.substr(0, 40);
-    EXPECT_THAT(again.cache_message, HasSubstr("replaced"));
+    EXPECT_THAT(again.cache_message, HasSubstr("refused"));
     ExpectSameBounds(truth, again);
     EXPECT_TRUE(DeserializeBounds(Read(Entry()), key).has_value()) << "not overwritten";
   }
@@ -176,6 +182,145 @@ TEST_F(BoundsCacheTest, BadBoxIsRejectedBeforeTheCache) {
   models::JointBox box = box_;
   box.lower[0] = box.upper[0];
   EXPECT_THROW(CachedJointSpaceBounds(robot_, box, options_), InputError);
+}
+
+// FIPS 180-4 test vectors (NIST's "abc" and the empty string).
+TEST(Sha256, KnownVectors) {
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+/// The entry with `edit` applied and, when `resign`, its digest recomputed as a writer who
+/// knows the format would.
+std::string Tampered(const std::string& entry, const std::function<void(nlohmann::json&)>& edit,
+                     bool resign) {
+  nlohmann::json j = nlohmann::json::parse(entry);
+  edit(j);
+  if (resign) j["digest"] = *EntryDigest(j.dump());
+  return j.dump(1);
+}
+
+/// Halves a hex float's value by lowering its binary exponent: "0x1.5p+5" → "0x1.5p+4".
+std::string LowerExponent(const std::string& hex) {
+  const size_t p = hex.find('p');
+  const int exponent = std::stoi(hex.substr(p + 1)) - 1;
+  return hex.substr(0, p + 1) + (exponent >= 0 ? "+" : "") + std::to_string(exponent);
+}
+
+TEST_F(BoundsCacheTest, FreshBoundsPassTheAttainedSideChecks) {
+  const JointSpaceBounds b = CachedJointSpaceBounds(robot_, box_, options_);
+  EXPECT_EQ(CheckAttainedSides(robot_, box_, b), "");
+  EXPECT_GT(b.gravity_abs_max[0].witness.size(), 0);  // there is something to check
+  std::mt19937 rng(7);
+  const models::RobotModel<double> chain = testing::RandomChain(3, rng, 1);
+  const models::JointBox box = models::DefaultJointBox(chain);
+  BoundsOptions quick = options_;
+  quick.rel_gap = 0.1;  // a looser search: its witnesses are checked all the same
+  const JointSpaceBounds c = ComputeJointSpaceBounds(chain, box, quick);
+  EXPECT_EQ(CheckAttainedSides(chain, box, c), "");
+}
+
+TEST_F(BoundsCacheTest, EntryCarriesTheDigestOfItsContentAndKey) {
+  BoundsSource source;
+  CachedJointSpaceBounds(robot_, box_, options_, {}, {}, &source);
+  const std::string entry = Read(Entry());
+  const nlohmann::json j = nlohmann::json::parse(entry);
+  ASSERT_TRUE(j.contains("digest"));
+  EXPECT_EQ(j["digest"], *EntryDigest(entry));
+  EXPECT_EQ(source.digest, j["digest"]);
+  EXPECT_EQ(source.file, Entry());
+  EXPECT_FALSE(source.from_cache);
+  BoundsSource hit;
+  CachedJointSpaceBounds(robot_, box_, options_, {}, {}, &hit);
+  EXPECT_TRUE(hit.from_cache);
+  EXPECT_EQ(hit.digest, source.digest);
+  EXPECT_THAT(hit.message, HasSubstr(source.digest));
+}
+
+// The attack of a shared cache: Σ_j max|∂g_1/∂q_j| halved turns (10) from failing to holding.
+// Edited alone, the digest gives it away; re-signed, the row sum no longer is its row's sum;
+// with the row's entries edited too, their attained sides no longer match their witnesses.
+TEST_F(BoundsCacheTest, TamperedEntriesAreRefusedRecomputedAndSaid) {
+  const JointSpaceBounds truth = CachedJointSpaceBounds(robot_, box_, options_);
+  const std::string good = Read(Entry());
+  const auto halve_row_sum = [](nlohmann::json& j) {  // both sides: still an enclosure
+    for (const char* side : {"lower", "upper"}) {
+      auto& value = j["gravity_jacobian_row_sum"][0][side];
+      value = LowerExponent(value.get<std::string>());
+    }
+  };
+  const auto halve_row = [&](nlohmann::json& j) {  // sums and entries consistent
+    halve_row_sum(j);
+    for (auto& e : j["gravity_jacobian_abs_max"][0]) {
+      e["lower"] = LowerExponent(e["lower"].get<std::string>());
+      e["upper"] = LowerExponent(e["upper"].get<std::string>());
+    }
+  };
+  const auto move_witness = [](nlohmann::json& j) { j["inertia_abs_max"][0][1]["witness"][1] = "0x1p-1"; };
+  const auto lower_attained = [](nlohmann::json& j) {
+    auto& lower = j["gravity_abs_max"][1]["lower"];
+    lower = LowerExponent(lower.get<std::string>());
+  };
+  const auto edit_digest = [](nlohmann::json& j) {
+    std::string d = j["digest"];
+    d.back() = d.back() == '0' ? '1' : '0';
+    j["digest"] = d;
+  };
+  struct Case {
+    std::string name, entry, reason;
+  };
+  const std::vector<Case> cases = {
+      {"a number edited", Tampered(good, halve_row_sum, false), "digest does not match"},
+      {"the digest edited", Tampered(good, edit_digest, false), "digest does not match"},
+      {"a number edited, re-signed", Tampered(good, halve_row_sum, true), "gravity_jacobian_row_sum[0]"},
+      {"a row edited, re-signed", Tampered(good, halve_row, true), "at its witness"},
+      {"a witness moved, re-signed", Tampered(good, move_witness, true), "inertia_abs_max[0][1]"},
+      {"an attained side lowered, re-signed", Tampered(good, lower_attained, true), "gravity_abs_max[1]"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Write(Entry(), c.entry);
+    BoundsSource source;
+    const JointSpaceBounds again = CachedJointSpaceBounds(robot_, box_, options_, {}, {}, &source);
+    EXPECT_FALSE(again.from_cache);
+    EXPECT_FALSE(source.from_cache);
+    EXPECT_THAT(source.rejected, HasSubstr(c.reason));
+    EXPECT_THAT(again.cache_message, HasSubstr("refused"));
+    ExpectSameBounds(truth, again);
+    // The recomputed entry replaced the tampered one (its wall times differ from `good`'s).
+    EXPECT_TRUE(DeserializeBounds(Read(Entry()), BoundsCacheKey(robot_, box_, options_)).has_value());
+    EXPECT_EQ(source.digest, EntryDigest(Read(Entry())));
+  }
+}
+
+TEST_F(BoundsCacheTest, ReadOnlyCacheReadsButNeverWrites) {
+  CacheOptions read_only;
+  read_only.write = false;
+  const JointSpaceBounds miss = CachedJointSpaceBounds(robot_, box_, options_, read_only);
+  EXPECT_FALSE(miss.from_cache);
+  EXPECT_FALSE(std::filesystem::exists(Entry()));
+  EXPECT_THAT(miss.cache_message, HasSubstr("read only"));
+  CachedJointSpaceBounds(robot_, box_, options_);  // a trusted job fills it
+  const std::string good = Read(Entry());
+  BoundsSource source;
+  EXPECT_TRUE(CachedJointSpaceBounds(robot_, box_, options_, read_only, {}, &source).from_cache);
+  EXPECT_EQ(source.file, Entry());
+  Write(Entry(), Tampered(good, [](nlohmann::json& j) { j["gravity_abs_max"][0]["upper"] = "0x1p-9"; }, false));
+  const std::string tampered = Read(Entry());
+  const JointSpaceBounds recomputed = CachedJointSpaceBounds(robot_, box_, options_, read_only, {}, &source);
+  EXPECT_FALSE(recomputed.from_cache);
+  EXPECT_THAT(source.rejected, HasSubstr("digest"));
+  EXPECT_EQ(Read(Entry()), tampered) << "a read-only cache is left as it is";
+}
+
+TEST_F(BoundsCacheTest, DirectoryOptionIsUsedInsteadOfTheDefault) {
+  CacheOptions elsewhere;
+  elsewhere.directory = dir_ / "shared";
+  BoundsSource source;
+  CachedJointSpaceBounds(robot_, box_, options_, elsewhere, {}, &source);
+  EXPECT_EQ(source.file.parent_path(), dir_ / "shared");
+  EXPECT_TRUE(std::filesystem::exists(source.file));
+  EXPECT_FALSE(std::filesystem::exists(Entry()));
 }
 
 }  // namespace
