@@ -1,6 +1,7 @@
 /// `robocert basin CONFIG --slice I,J [--grid N] [--range-deg R] [--horizon S]
 /// [--tolerance-deg D] [--threads T] [--integrator dopri5|rk4] [--no-saturation]
-/// [--start controller|omega-zero] [--no-certified] [--no-cache] [--json]`: the empirical basin
+/// [--start controller|omega-zero] [--no-certified] [--no-cache | --cache-dir DIR
+/// --cache-read-only] [--json]`: the empirical basin
 /// of attraction of a config's controller on the (q̃_I, q̃_J) slice around its first set-point
 /// (analysis/basin.h), beside the certified region's slice (proofs/certified_slice.h) and their
 /// ratio (docs/config.md "Basin"). Exit 0 when the grid was simulated, 2 on bad input.
@@ -18,12 +19,15 @@
 #include "analysis/basin.h"
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
+#include "cli/bounds_options.h"
 #include "cli/commands.h"
 #include "controllers/yaml_values.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
 #include "proofs/certified_slice.h"
+#include "reports/json_values.h"
 #include "reports/provenance.h"
+#include "reports/record.h"
 
 namespace robocert::cli {
 namespace {
@@ -62,21 +66,22 @@ nlohmann::json RegionJson(const std::vector<analysis::RegionPolygon>& region) {
 
 // The certificate for the slice: bounds through the cache (certify's options), the certify
 // pipeline, and its slice for runs started as `start`. Empty when the bounds cannot be computed
-// (then `why` says so).
+// (then `why` says so). Where the bounds came from is in `*source`.
 std::optional<proofs::CertifiedSlice> CertifiedSliceFor(const analysis::Config& config,
                                                          const analysis::BasinOptions& basin,
                                                          proofs::SliceStart start,
-                                                         bool saturation, bool use_cache,
+                                                         bool saturation,
+                                                         const analysis::CacheOptions& cache,
+                                                         analysis::BoundsSource* source,
                                                          std::string* verdict, std::string* why) {
   analysis::BoundsOptions bounds_options;
   bounds_options.rel_gap = config.certify.rel_gap;
   bounds_options.time_limit = config.certify.time_limit;
-  analysis::CacheOptions cache;
-  cache.read = cache.write = use_cache;
   std::optional<analysis::JointSpaceBounds> bounds;
   try {
     bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                              bounds_options, cache);
+                                              bounds_options, cache, {}, source);
+    WarnAboutCache(*source);
   } catch (const std::exception& e) {
     *why = std::string("the joint-space bounds could not be computed: ") + e.what();
     return std::nullopt;
@@ -147,7 +152,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     bool no_saturation{false};
     std::string start{"controller"};
     bool no_certified{false};
-    bool no_cache{false};
+    CacheArguments cache;
     bool json{false};
   };
   auto options = std::make_shared<Options>();
@@ -182,8 +187,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   command->add_flag("--no-certified", options->no_certified,
                     "skip the certificate (bounds and certify) and its slice");
-  command->add_flag("--no-cache", options->no_cache,
-                    "compute the certificate's bounds even when a cached result exists");
+  AddCacheOptions(command, &options->cache);
   command->add_flag("--json", options->json, "print the result as JSON (SI units)");
   command->callback([options, exit_code] {
     // Arguments first, so that bad ones are reported without loading anything heavy.
@@ -238,9 +242,11 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     const auto certify_start = std::chrono::steady_clock::now();
     std::optional<proofs::CertifiedSlice> slice;
     std::string verdict, no_slice_reason = "--no-certified";
+    analysis::BoundsSource bounds_source;
     if (!options->no_certified) {
       slice = CertifiedSliceFor(config, basin_options, slice_start, simulation.saturation,
-                                !options->no_cache, &verdict, &no_slice_reason);
+                                ToCacheOptions(options->cache), &bounds_source, &verdict,
+                                &no_slice_reason);
     }
     // The runs start where the certificate speaks: with omega-zero the integral is preloaded.
     if (slice_start == proofs::SliceStart::kOmegaZero) {
@@ -316,10 +322,12 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
                               : nlohmann::json(nullptr)},
           {"certified_absent_reason", slice ? nlohmann::json(nullptr)
                                             : nlohmann::json(no_slice_reason)},
+          {"bounds_source", options->no_certified ? nlohmann::json(nullptr)
+                                                  : reports::ToJson(bounds_source)},
           {"wall_seconds", seconds},
           {"certify_seconds", certify_seconds},
           {"seconds_per_trajectory", seconds / basin.points()}});
-      std::cout << record.dump(2) << "\n";
+      std::cout << reports::JsonText(record);
     } else {
       std::cout << std::setprecision(4);
       std::cout << "robot " << config.robot.name << ", controller " << controller->Name()
@@ -364,6 +372,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
                           ? ""
                           : " (the certificate claims more than the simulation shows)")
                   << "\n";
+        std::cout << "bounds: " << reports::BoundsSourceText(bounds_source) << "\n";
       } else {
         std::cout << "certified slice: none (" << no_slice_reason << ")\n";
       }

@@ -9,9 +9,12 @@
 #include "analysis/bounds_cache.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/arguments.h"
+#include "cli/bounds_options.h"
 #include "cli/commands.h"
 #include "models/catalog.h"
 #include "models/input_error.h"
+#include "reports/json_values.h"
+#include "reports/record.h"
 
 namespace robocert::cli {
 
@@ -127,7 +130,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
     std::string box;
     analysis::BoundsOptions options;
     bool json{false};
-    bool no_cache{false};
+    CacheArguments cache;
   };
   auto arguments = std::make_shared<Arguments>();
   command->add_option("ROBOT", arguments->robot, "catalog name or .yaml/.urdf file")->required();
@@ -137,26 +140,34 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--starts", arguments->options.starts, "Ipopt starts per program")->capture_default_str();
   command->add_option("--threads", arguments->options.threads, "run the four searches concurrently when > 1")->capture_default_str();
   command->add_flag("--json", arguments->json, "print one JSON document");
-  command->add_flag("--no-cache", arguments->no_cache, "compute even when a cached result exists");
+  AddCacheOptions(command, &arguments->cache);
   command->add_flag("--polish", arguments->options.polish, "after a search settles, raise its attained side by one Ipopt solve per bound");
   command->callback([arguments, exit_code] {
     const models::RobotModel<double> robot = models::LoadRobot(arguments->robot);
     const models::JointBox box = arguments->box.empty() ? models::DefaultJointBox(robot)
                                                         : analysis::ParseJointBox(arguments->box, "--box");
-    if (const std::string message = analysis::Validate(arguments->options); !message.empty())
-      throw InputError("command line", message.substr(0, message.find(' ')), message);
+    ThrowNamingTheInput(analysis::Validate(arguments->options),
+                        {{"bounds.rel_gap", {"--rel-gap", ""}},
+                         {"bounds.time_limit", {"--time-limit", ""}},
+                         {"bounds.starts", {"--starts", ""}},
+                         {"bounds.threads", {"--threads", ""}}});
     analysis::ValidateJointBox(robot, box, "--box");
-    analysis::CacheOptions cache;
-    cache.read = cache.write = !arguments->no_cache;
+    analysis::BoundsSource source;
     const analysis::JointSpaceBounds bounds = analysis::CachedJointSpaceBounds(
-        robot, box, arguments->options, cache, [](const std::string& search, long left, double gap) {
+        robot, box, arguments->options, ToCacheOptions(arguments->cache),
+        [](const std::string& search, long left, double gap) {
           std::fprintf(stderr, "bounds: %s: %ld boxes left, worst relative excess %.3g\n", search.c_str(), left, gap);
-        });
-    if (!arguments->no_cache) std::fprintf(stderr, "bounds: %s\n", bounds.cache_message.c_str());
+        },
+        &source);
+    if (!WarnAboutCache(source) && !arguments->cache.no_cache)
+      std::fprintf(stderr, "bounds: %s\n", source.message.c_str());
     if (arguments->json) {
-      std::cout << ToJson(bounds).dump(2) << "\n";
+      nlohmann::json j = ToJson(bounds);
+      j["bounds_source"] = reports::ToJson(source);
+      std::cout << reports::JsonText(j);
     } else {
       PrintTable(bounds);
+      std::printf("Source: %s\n", reports::BoundsSourceText(source).c_str());
     }
     *exit_code = bounds.time_limit_hit ? kInconclusive : kOk;
   });

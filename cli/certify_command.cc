@@ -1,5 +1,5 @@
 /// `robocert certify CONFIG [--json FILE] [--junit FILE] [--report DIR] [--rel-gap G]
-/// [--time-limit S] [--no-cache]`: the verdict of the stability theorem that covers the config's
+/// [--time-limit S] [--no-cache | --cache-dir DIR --cache-read-only]`: the verdict of the stability theorem that covers the config's
 /// controller (proofs/certificate.h). Exit 0 certified, 1 rejected or refuted, 2 bad input, 3
 /// inconclusive. The record and the report are built in reports/; this file parses the
 /// arguments and writes the files.
@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 
 #include "analysis/basin.h"
@@ -15,12 +14,15 @@
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "cli/arguments.h"
+#include "cli/bounds_options.h"
 #include "cli/commands.h"
 #include "controllers/yaml_values.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
 #include "reports/certify_report.h"
+#include "reports/json_values.h"
 #include "reports/junit.h"
+#include "reports/output_file.h"
 #include "reports/record.h"
 #include "reports/report_directory.h"
 
@@ -77,7 +79,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     std::string config, json, junit, report, gnuplot, report_start{"auto"};
     std::optional<double> rel_gap, time_limit;
     int threads{1};
-    bool no_cache{false};
+    CacheArguments cache;
     int report_grid{reports::ReportOptions{}.basin_grid};
     double report_range_deg{reports::ReportOptions{}.basin_range * kDeg};
     double report_horizon{reports::ReportOptions{}.basin_horizon};
@@ -92,7 +94,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   command->add_option("--time-limit", options->time_limit, "time budget of the bounds [s] (overrides certify.time_limit)");
   command->add_option("--threads", options->threads, "bounds: run the four searches concurrently when > 1")
       ->capture_default_str();
-  command->add_flag("--no-cache", options->no_cache, "compute the bounds even when a cached result exists");
+  AddCacheOptions(command, &options->cache);
   command->add_option("--report", options->report,
                       "write report.html, report.md, record.json and the plots (SVG) here")->check(NonEmpty());
   command->add_option("--report-grid", options->report_grid,
@@ -126,10 +128,11 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       report_options.gnuplot.binary = !options->gnuplot.empty() ? options->gnuplot
                                       : from_env && *from_env   ? from_env
                                                                 : "gnuplot";
-      if (const std::string m = reports::Validate(report_options); !m.empty())
-        throw InputError("command line", m.substr(0, m.find(' ')), m);
-      reports::PrepareReportDirectory(options->report);
+      ThrowNamingTheInput(reports::Validate(report_options), {});
+      reports::CheckReportDirectory(options->report);
     }
+    if (!options->json.empty()) reports::CheckOutputFile(options->json, "--json");
+    if (!options->junit.empty()) reports::CheckOutputFile(options->junit, "--junit");
     const analysis::Config config = analysis::LoadConfig(options->config);
     if (!options->report.empty()) {
       analysis::BasinOptions basin;
@@ -141,15 +144,21 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
     bounds_options.time_limit = options->time_limit.value_or(config.certify.time_limit);
     bounds_options.threads = options->threads;
-    if (const std::string m = analysis::Validate(bounds_options); !m.empty())
-      throw InputError("command line", m.substr(0, m.find(' ')), m);
+    const auto typed = [&](bool on_command_line, const std::string& option, const std::string& key) {
+      return on_command_line ? TypedAt{option, ""} : TypedAt{options->config, key};
+    };
+    ThrowNamingTheInput(analysis::Validate(bounds_options),
+                        {{"bounds.rel_gap", typed(options->rel_gap.has_value(), "--rel-gap", "certify.rel_gap")},
+                         {"bounds.time_limit", typed(options->time_limit.has_value(), "--time-limit", "certify.time_limit")},
+                         {"bounds.threads", {"--threads", ""}}});
     std::optional<analysis::JointSpaceBounds> bounds;
+    analysis::BoundsSource source;
     proofs::Certificate certificate;
     try {
-      analysis::CacheOptions cache;
-      cache.read = cache.write = !options->no_cache;
       bounds = analysis::CachedJointSpaceBounds(config.robot, models::DefaultJointBox(config.robot),
-                                                bounds_options, cache);
+                                                bounds_options, ToCacheOptions(options->cache), {},
+                                                &source);
+      WarnAboutCache(source);
     } catch (const std::exception& e) {  // a robot the bounds cannot handle: no verdict
       certificate.verdict = proofs::Verdict::kInconclusive;
       certificate.reason = std::string("the joint-space bounds could not be computed: ") + e.what();
@@ -158,14 +167,12 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     PrintSummary(certificate, std::cout);
+    if (bounds) std::cout << "bounds: " << reports::BoundsSourceText(source) << "\n";
     const reports::CertifyRecord record{reports::MakeProvenance(options->config), config, bounds,
-                                        certificate, seconds};
+                                        certificate, seconds, source};
     const nlohmann::json record_json = reports::ToJson(record);
-    if (!options->json.empty()) {
-      std::ofstream out(options->json);
-      if (!out) throw InputError("--json", "", "a writable file", options->json);
-      out << record_json.dump(2) << "\n";
-    }
+    if (!options->json.empty())
+      reports::WriteFileAtomically(options->json, reports::JsonText(record_json), "--json");
     if (!options->report.empty()) {
       const reports::Document report =
           reports::BuildCertifyReport(record, report_options);
@@ -173,8 +180,6 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       std::cout << "report: " << options->report << "/report.html\n";
     }
     if (!options->junit.empty()) {
-      std::ofstream out(options->junit);
-      if (!out) throw InputError("--junit", "", "a writable file", options->junit);
       std::vector<proofs::Obligation> cases = certificate.theorem.obligations;
       proofs::Obligation verdict;
       verdict.id = "robocert.verdict";
@@ -186,7 +191,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
                            : proofs::Status::kFails;
       verdict.message = certificate.reason;
       cases.push_back(verdict);
-      out << reports::JUnitXml(options->config, cases);
+      reports::WriteFileAtomically(options->junit, reports::JUnitXml(options->config, cases), "--junit");
     }
     switch (certificate.verdict) {
       case proofs::Verdict::kCertified:

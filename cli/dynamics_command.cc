@@ -12,6 +12,7 @@
 #include "models/coriolis.h"
 #include "models/gravity.h"
 #include "models/inertia.h"
+#include "reports/json_values.h"
 
 namespace robocert::cli {
 namespace {
@@ -44,7 +45,7 @@ void Run(const DynamicsArguments& args) {
                                 {"q", ToJson(q)},         {"qd", ToJson(qd)},
                                 {"inertia", ToJson(M)},   {"coriolis", ToJson(C)},
                                 {"gravity", ToJson(g)},   {"coriolis_torque", ToJson((C * qd).eval())}};
-    std::cout << out.dump(2) << "\n";
+    std::cout << reports::JsonText(out);
     return;
   }
   const Eigen::IOFormat format(6, 0, "  ", "\n", "    [", "]");

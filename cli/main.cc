@@ -38,5 +38,11 @@ int main(int argc, char** argv) {
               << " (please report it with the command and its input)\n";
     return kInternalError;
   }
+  // A report printed to a full disk or a closed pipe is not a success.
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "robocert: error: standard output: the write failed (disk full or closed)\n";
+    return kBadInput;
+  }
   return exit_code;
 }

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/json_eigen.h"
 #include "models/catalog.h"
+#include "reports/json_values.h"
 
 namespace robocert::cli {
 namespace {
@@ -112,7 +113,7 @@ void AddModelCommand(CLI::App& app, int* exit_code) {
   command->callback([=] {
     const RobotModel<double> robot = models::LoadRobot(*robot_name);
     if (*json)
-      std::cout << ModelJson(robot).dump(2) << "\n";
+      std::cout << reports::JsonText(ModelJson(robot));
     else
       PrintModel(robot);
     *exit_code = kOk;

@@ -2,10 +2,10 @@
 /// reports the step-response metrics (docs/config.md). Exit 0 when every joint converged on
 /// every step, 1 when not, 2 on bad input.
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +16,8 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "models/input_error.h"
+#include "reports/json_values.h"
+#include "reports/output_file.h"
 #include "reports/provenance.h"
 
 namespace robocert::cli {
@@ -94,6 +96,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   command->add_option("--csv", options->csv, "write the trace (t, q, qd, q_d, tau) as CSV here")->check(NonEmpty());
   command->add_flag("--json", options->json, "print the metrics as JSON");
   command->callback([options, exit_code] {
+    if (!options->csv.empty()) reports::CheckOutputFile(options->csv, "--csv");
     const analysis::Config config = analysis::LoadConfig(options->config);
     const auto controller = controllers::MakeController(config.controller, config.robot);
     const analysis::SimulationTrace trace =
@@ -101,9 +104,9 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
     const analysis::SimulationMetrics metrics =
         analysis::ComputeMetrics(trace, config.task, config.metrics);
     if (!options->csv.empty()) {
-      std::ofstream csv(options->csv);
-      if (!csv) throw InputError("--csv", "", "a writable file", options->csv);
+      std::ostringstream csv;
       analysis::WriteTraceCsv(trace, csv);
+      reports::WriteFileAtomically(options->csv, csv.str(), "--csv");
     }
     if (options->json) {
       nlohmann::json steps = nlohmann::json::array();
@@ -121,7 +124,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
           {"l2", List(metrics.l2)},
           {"max_abs_torque", List(metrics.max_abs_torque)},
           {"metrics", steps}});
-      std::cout << record.dump(2) << "\n";
+      std::cout << reports::JsonText(record);
     } else {
       PrintTable(config, metrics, std::cout);
     }

@@ -6,12 +6,19 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace robocert::reports {
 
 /// x, or null when x is ±∞ or NaN.
 inline nlohmann::json Number(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+/// The text of a JSON output: indented by 2, newline-terminated, and invalid UTF-8 (a robot
+/// name read from a file) replaced by U+FFFD rather than thrown on.
+inline std::string JsonText(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 /// The entries of v as a list of Number(v[i]).

@@ -75,7 +75,29 @@ double RelativeMargin(const proofs::Obligation& o) {
   return o.margin / scale;
 }
 
+nlohmann::json Optional(const std::string& text) {
+  return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
+}
+
 }  // namespace
+
+nlohmann::json ToJson(const analysis::BoundsSource& s) {
+  return {{"computed_now", !s.from_cache},
+          {"cache_file", Optional(s.file.string())},
+          {"digest", Optional(s.digest)},
+          {"refused_entry", Optional(s.rejected)},
+          {"message", s.message}};
+}
+
+std::string BoundsSourceText(const analysis::BoundsSource& s) {
+  if (s.from_cache)
+    return "read from the cache file " + s.file.string() + " (" + s.digest +
+           "), attained sides re-checked at their witnesses; --no-cache recomputes them";
+  std::string text = "computed now";
+  if (!s.file.empty()) text += ", stored in " + s.file.string() + " (" + s.digest + ")";
+  if (!s.rejected.empty()) text += "; the cached entry was refused: " + s.rejected;
+  return text;
+}
 
 nlohmann::json ToJson(const proofs::Obligation& o) {
   return {{"id", o.equation},
@@ -142,6 +164,7 @@ nlohmann::json ToJson(const CertifyRecord& record) {
     j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
   j["falsification"] = FalsificationJson(c.falsification);
   j["bounds"] = record.bounds ? ToJson(*record.bounds) : nlohmann::json(nullptr);
+  j["bounds_source"] = record.bounds ? ToJson(record.bounds_source) : nlohmann::json(nullptr);
   return j;
 }
 

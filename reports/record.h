@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "analysis/bounds_cache.h"
 #include "analysis/config.h"
 #include "analysis/joint_space_bounds.h"
 #include "proofs/certificate.h"
@@ -22,11 +23,17 @@ struct CertifyRecord {
   std::optional<analysis::JointSpaceBounds> bounds;
   proofs::Certificate certificate;
   double seconds{0.0};  ///< wall time of the run [s]
+  analysis::BoundsSource bounds_source;  ///< computed now, or which cache entry they came from
 };
+
+/// Where the bounds came from, for a reader: "computed now[, stored in FILE (sha256:…)]" or
+/// "read from the cache file FILE (sha256:…), …", and a refused entry and why.
+std::string BoundsSourceText(const analysis::BoundsSource& source);
 
 /// The record as JSON: the provenance keys (provenance.h), robot, controller, verdict, reason,
 /// theorem, notes, obligations, alpha, eta, epsilon, region_of_attraction,
-/// steady_state_error_bound_deg (PD family, when known), falsification, bounds, seconds.
+/// steady_state_error_bound_deg (PD family, when known), falsification, bounds, bounds_source,
+/// seconds.
 /// Angles at the edge are in degrees and say so (`_deg`); everything else is SI.
 nlohmann::json ToJson(const CertifyRecord& record);
 
@@ -37,6 +44,10 @@ nlohmann::json ToJson(const proofs::Obligation& obligation);
 /// The bounds as JSON: robot, model_hash, rel_gap, time_limit, time_limit_hit, seconds,
 /// from_cache and each enclosure as {lower, upper, gap, reached_gap, method}.
 nlohmann::json ToJson(const analysis::JointSpaceBounds& bounds);
+
+/// Where the bounds came from as JSON: computed_now, cache_file and digest (null when none was
+/// read or written), refused_entry (why a cached entry was not used, or null) and message.
+nlohmann::json ToJson(const analysis::BoundsSource& source);
 
 /// The obligation that decided the verdict: the first failing deciding obligation, else the
 /// first inconclusive one, else (all hold) the tightest, i.e. the one with the smallest margin

@@ -10,11 +10,12 @@
 
 namespace robocert::reports {
 
-/// Creates `dir` when needed and checks that a file can be written in it, so a run fails before
-/// it does any work. @throws InputError naming `option` and the reason otherwise.
-void PrepareReportDirectory(const std::string& dir, const std::string& option = "--report");
+/// Checks that `dir` is a writable directory or can be created, so a run fails before it does
+/// any work; creates and writes nothing (a refused run leaves no trace). @throws InputError
+/// naming `option` and the reason otherwise.
+void CheckReportDirectory(const std::string& dir, const std::string& option = "--report");
 
-/// Creates `dir` when needed and writes the files. Plots that are absent are not written (the
+/// Creates `dir` when needed and writes the files, each atomically (output_file.h). Plots that are absent are not written (the
 /// report says so). @throws InputError naming `option` (e.g. "--report") and the reason when
 /// the directory cannot be created or a file cannot be written.
 void WriteReportDirectory(const std::string& dir, const Document& document,

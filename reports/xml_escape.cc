@@ -1,8 +1,11 @@
 #include "reports/xml_escape.h"
 
+#include "reports/utf8.h"
+
 namespace robocert::reports {
 
-std::string XmlEscape(const std::string& text) {
+std::string XmlEscape(const std::string& raw) {
+  const std::string text = ValidUtf8(raw);
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {

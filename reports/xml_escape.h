@@ -7,7 +7,8 @@
 namespace robocert::reports {
 
 /// `text` with &, <, >, " and ' replaced by XML entities, and control characters other than tab,
-/// newline and carriage return dropped (XML 1.0 cannot carry them).
+/// newline and carriage return dropped (XML 1.0 cannot carry them), and invalid UTF-8 replaced
+/// by U+FFFD.
 std::string XmlEscape(const std::string& text);
 
 }  // namespace robocert::reports

@@ -195,7 +195,7 @@ TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitEndsCertifiedOrInconclus
 TEST(CertifyCommand, ZeroThreadsExitsTwoNamingTheField) {
   const auto result = RunCli("certify examples/meza-fuzzy-pid.yaml --threads 0");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_THAT(result.err, HasSubstr("bounds.threads"));
+  EXPECT_THAT(result.err, HasSubstr("--threads"));
 }
 
 // `--json "$OUT"` with OUT unset: a CI gate must not pass without the record it asked for.

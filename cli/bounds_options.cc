@@ -1,0 +1,54 @@
+#include "cli/bounds_options.h"
+
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "models/input_error.h"
+
+namespace robocert::cli {
+
+void AddCacheOptions(CLI::App* command, CacheArguments* arguments) {
+  CLI::Option* no_cache = command->add_flag(
+      "--no-cache", arguments->no_cache,
+      "compute the bounds; read and write no cache (the way a gate that trusts no cache runs)");
+  command->add_option("--cache-dir", arguments->directory,
+                      "the bounds cache's directory (default: $XDG_CACHE_HOME/robocert, else "
+                      "~/.cache/robocert)")
+      ->check(NonEmpty())
+      ->excludes(no_cache);
+  command->add_flag("--cache-read-only", arguments->read_only,
+                    "read cached bounds but never write any (a cache a trusted job fills)")
+      ->excludes(no_cache);
+}
+
+analysis::CacheOptions ToCacheOptions(const CacheArguments& arguments) {
+  analysis::CacheOptions cache;
+  cache.read = !arguments.no_cache;
+  cache.write = !arguments.no_cache && !arguments.read_only;
+  cache.directory = arguments.directory;
+  return cache;
+}
+
+bool WarnAboutCache(const analysis::BoundsSource& source) {
+  if (source.rejected.empty() && source.message.find("could not write") == std::string::npos)
+    return false;
+  std::cerr << "robocert: warning: bounds " << source.message << "\n";
+  return true;
+}
+
+void ThrowNamingTheInput(const std::string& message, const std::map<std::string, TypedAt>& typed_at) {
+  if (message.empty()) return;
+  const size_t equals = message.find(" = "), colon = message.find(": ", equals);
+  if (equals == std::string::npos || colon == std::string::npos)
+    throw InputError("command line", "", message);
+  const std::string field = message.substr(0, equals);
+  const std::string value = message.substr(equals + 3, colon - equals - 3);
+  std::string rule = message.substr(colon + 2);
+  if (rule.rfind("must be ", 0) == 0) rule = rule.substr(8);
+  if (const auto at = typed_at.find(field); at != typed_at.end())
+    throw InputError(at->second.source, at->second.field, rule, value);
+  if (field.rfind("--", 0) == 0) throw InputError(field, "", rule, value);
+  throw InputError("command line", field, rule, value);
+}
+
+}  // namespace robocert::cli

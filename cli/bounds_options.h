@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// The command-line options of the joint-space bounds shared by certify, bounds and basin: the
+/// cache's (--no-cache, --cache-dir, --cache-read-only) and the validation of the bounds'
+/// options under the names the user typed.
+
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "analysis/bounds_cache.h"
+#include "analysis/joint_space_bounds.h"
+
+namespace robocert::cli {
+
+/// The cache options as typed.
+struct CacheArguments {
+  bool no_cache{false};   ///< compute, read and write nothing
+  bool read_only{false};  ///< read entries, never write (a cache a trusted job fills)
+  std::string directory;  ///< empty: the default (bounds_cache.h)
+};
+
+/// Registers --no-cache, --cache-dir DIR and --cache-read-only on `command`.
+void AddCacheOptions(CLI::App* command, CacheArguments* arguments);
+
+/// The analysis::CacheOptions the arguments ask for.
+analysis::CacheOptions ToCacheOptions(const CacheArguments& arguments);
+
+/// On stderr, when the cache refused an entry or could not store one: what and why. Returns
+/// whether it warned.
+bool WarnAboutCache(const analysis::BoundsSource& source);
+
+/// Where the user typed a value: an option ({"--time-limit", ""}) or a file and key path
+/// ({"robot.yaml", "certify.time_limit"}).
+struct TypedAt {
+  std::string source;
+  std::string field;
+};
+
+/// Throws InputError for a validation message "FIELD = VALUE: must be RULE" (analysis::Validate,
+/// reports::Validate), naming where the user typed the value: `typed_at` maps FIELD to it; an
+/// unmapped FIELD that is an option ("--report-grid") is named as such, any other as the
+/// message names it. Does nothing when `message` is empty.
+void ThrowNamingTheInput(const std::string& message, const std::map<std::string, TypedAt>& typed_at);
+
+}  // namespace robocert::cli
