@@ -164,8 +164,27 @@ Section ControllerSection(const CertifyRecord& record, const GnuplotOptions& gnu
   return s;
 }
 
+/// The methods of a table's rows, each said once below it and referred to as "[k]".
+class MethodLegend {
+ public:
+  std::string Key(const std::string& method) {
+    auto at = std::find(methods_.begin(), methods_.end(), method);
+    if (at == methods_.end()) at = methods_.insert(methods_.end(), method);
+    return "[" + std::to_string(at - methods_.begin() + 1) + "]";
+  }
+  BulletList Items() const {
+    BulletList list;
+    for (std::size_t k = 0; k < methods_.size(); ++k)
+      list.items.push_back("[" + std::to_string(k + 1) + "] " + methods_[k]);
+    return list;
+  }
+
+ private:
+  std::vector<std::string> methods_;
+};
+
 void AddEnclosure(const std::string& name, const std::string& unit, const analysis::Enclosure& e,
-                  const models::RobotModel<double>& robot, Table* t) {
+                  const models::RobotModel<double>& robot, MethodLegend* legend, Table* t) {
   std::string witness = "-";
   if (e.witness.size() == robot.dof()) {
     witness.clear();
@@ -177,7 +196,8 @@ void AddEnclosure(const std::string& name, const std::string& unit, const analys
               4);
   }
   const std::string sound = e.extreme == analysis::Extreme::kMaximum ? "upper" : "lower";
-  t->rows.push_back({name, unit, FormatRange(e.lower, e.upper), sound, witness, e.method,
+  t->rows.push_back({name, unit, FormatRange(e.lower, e.upper), sound, witness,
+                     legend->Key(e.method),
                      FormatUpper(e.gap, 3) + (e.reached_gap ? "" : " (time limit)")});
 }
 
@@ -193,22 +213,28 @@ Section BoundsSection(const CertifyRecord& record) {
       "Enclosures [lower, upper] of the true extremes over the joint box (printed outward), "
       "target relative gap " +
       FormatNumber(b.options.rel_gap) + ", " +
-      (b.from_cache ? "read from the cache" : "computed in " + FormatNumber(b.seconds, 3) + " s") +
-      ". The sound side decides; the witness (deg for revolute joints) attains the other."});
+      (b.from_cache ? "computed earlier in " : "computed in ") + FormatNumber(b.seconds, 3) +
+      " s. Source: " + BoundsSourceText(record.bounds_source) +
+      ". The sound side decides; the witness (deg for revolute joints) attains the other. The "
+      "methods are listed below the table."});
   Table t{{"bound", "unit", "enclosure", "sound side", "witness q", "method", "gap"}, {}};
+  MethodLegend legend;
   for (std::size_t i = 0; i < b.gravity_jacobian_row_sum.size(); ++i)
     AddEnclosure("Σ_j max|∂g_" + std::to_string(i + 1) + "/∂q_j|", "N·m/rad",
-                 b.gravity_jacobian_row_sum[i], robot, &t);
-  AddEnclosure("k_g = max ‖∂g/∂q‖₂", "N·m/rad", b.gravity_lipschitz, robot, &t);
+                 b.gravity_jacobian_row_sum[i], robot, &legend, &t);
+  AddEnclosure("k_g = max ‖∂g/∂q‖₂", "N·m/rad", b.gravity_lipschitz, robot, &legend, &t);
   for (std::size_t i = 0; i < b.inertia_row_sum.size(); ++i)
     AddEnclosure("Σ_j max|M_" + std::to_string(i + 1) + "j|", "kg·m²", b.inertia_row_sum[i], robot,
-                 &t);
-  AddEnclosure("min λ_min(M)", "kg·m²", b.inertia_eigen_min, robot, &t);
-  AddEnclosure("max λ_max(M)", "kg·m²", b.inertia_eigen_max, robot, &t);
-  AddEnclosure("k_c (Coriolis)", "kg·m²", b.coriolis_constant, robot, &t);
+                 &legend, &t);
+  AddEnclosure("min λ_min(M)", "kg·m²", b.inertia_eigen_min, robot, &legend, &t);
+  AddEnclosure("max λ_max(M)", "kg·m²", b.inertia_eigen_max, robot, &legend, &t);
+  AddEnclosure("k_c (Coriolis)", "kg·m²", b.coriolis_constant, robot, &legend, &t);
   for (std::size_t i = 0; i < b.gravity_abs_max.size(); ++i)
-    AddEnclosure("max|g_" + std::to_string(i + 1) + "|", "N·m", b.gravity_abs_max[i], robot, &t);
+    AddEnclosure("max|g_" + std::to_string(i + 1) + "|", "N·m", b.gravity_abs_max[i], robot,
+                 &legend, &t);
   s.blocks.push_back(t);
+  s.blocks.push_back(Paragraph{"Methods:"});
+  s.blocks.push_back(legend.Items());
   return s;
 }
 
@@ -323,6 +349,15 @@ double SampledArea(const analysis::SlicePredicate& inside, double radius, int po
   return count * h * h;
 }
 
+// A reason phrase ("for the ideal loop …", "ĝ ≠ g: …") as a sentence of its own.
+std::string Sentence(const std::string& phrase) {
+  std::string text = phrase.rfind("for ", 0) == 0 ? "The certificate holds " + phrase : phrase;
+  if (!text.empty() && std::islower(static_cast<unsigned char>(text[0])))
+    text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  if (!text.empty() && text.back() != '.') text += '.';
+  return text;
+}
+
 std::string SliceText(const proofs::CertifiedSlice& slice, const analysis::CertifiedComparison& c,
                       const std::optional<double>& zoom_area, double empirical_area) {
   std::ostringstream text;
@@ -349,7 +384,7 @@ std::string SliceText(const proofs::CertifiedSlice& slice, const analysis::Certi
                : "WARNING: " + std::to_string(c.certified_not_converged.size()) +
                      " certified grid points did not converge in simulation: the certificate "
                      "claims more than simulation shows (a bug, or tolerances too tight).");
-  if (!slice.reason.empty()) text << " " << slice.reason << ".";
+  if (!slice.reason.empty()) text << " " << Sentence(slice.reason);
   return text.str();
 }
 

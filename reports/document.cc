@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "reports/math_text.h"
 #include "reports/xml_escape.h"
 
 namespace robocert::reports {
@@ -23,7 +24,8 @@ svg { max-width: 100%; height: auto; }
 p.absent { color: #a31515; }
 )css";
 
-std::string MarkdownCell(const std::string& text) {
+std::string MarkdownCell(const std::string& cell) {
+  const std::string text = MathUnicode(cell);
   std::string out;
   for (const char c : text) {
     if (c == '|')
@@ -51,19 +53,19 @@ std::string VerdictClass(const std::string& headline) {
 struct HtmlBlock {
   std::ostringstream& out;
   int& figure_index;
-  void operator()(const Paragraph& p) const { out << "<p>" << XmlEscape(p.text) << "</p>\n"; }
+  void operator()(const Paragraph& p) const { out << "<p>" << MathHtml(p.text) << "</p>\n"; }
   void operator()(const BulletList& l) const {
     out << "<ul>\n";
-    for (const auto& item : l.items) out << "<li>" << XmlEscape(item) << "</li>\n";
+    for (const auto& item : l.items) out << "<li>" << MathHtml(item) << "</li>\n";
     out << "</ul>\n";
   }
   void operator()(const Table& t) const {
     out << "<table>\n<thead><tr>";
-    for (const auto& h : t.header) out << "<th>" << XmlEscape(h) << "</th>";
+    for (const auto& h : t.header) out << "<th>" << MathHtml(h) << "</th>";
     out << "</tr></thead>\n<tbody>\n";
     for (const auto& row : t.rows) {
       out << "<tr>";
-      for (const auto& cell : row) out << "<td>" << XmlEscape(cell) << "</td>";
+      for (const auto& cell : row) out << "<td>" << MathHtml(cell) << "</td>";
       out << "</tr>\n";
     }
     out << "</tbody>\n</table>\n";
@@ -76,15 +78,15 @@ struct HtmlBlock {
     else
       out << "<p class=\"absent\">Plot absent (" << XmlEscape(f.plot.name)
           << ".svg): " << XmlEscape(f.plot.error) << "</p>\n";
-    out << "<figcaption>" << XmlEscape(f.plot.caption) << "</figcaption>\n</figure>\n";
+    out << "<figcaption>" << MathHtml(f.plot.caption) << "</figcaption>\n</figure>\n";
   }
 };
 
 struct MarkdownBlock {
   std::ostringstream& out;
-  void operator()(const Paragraph& p) const { out << p.text << "\n\n"; }
+  void operator()(const Paragraph& p) const { out << MathUnicode(p.text) << "\n\n"; }
   void operator()(const BulletList& l) const {
-    for (const auto& item : l.items) out << "- " << item << "\n";
+    for (const auto& item : l.items) out << "- " << MathUnicode(item) << "\n";
     out << "\n";
   }
   void operator()(const Table& t) const {
@@ -102,10 +104,10 @@ struct MarkdownBlock {
   }
   void operator()(const Figure& f) const {
     if (f.plot.svg)
-      out << "![" << f.plot.caption << "](" << f.plot.name << ".svg)\n\n";
+      out << "![" << MathUnicode(f.plot.caption) << "](" << f.plot.name << ".svg)\n\n";
     else
-      out << "Plot absent (" << f.plot.name << ".svg): " << f.plot.error << ". " << f.plot.caption
-          << "\n\n";
+      out << "Plot absent (" << f.plot.name << ".svg): " << MathUnicode(f.plot.error) << ". "
+          << MathUnicode(f.plot.caption) << "\n\n";
   }
 };
 
@@ -116,11 +118,11 @@ std::string RenderHtml(const Document& document) {
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
       << "<meta charset=\"utf-8\"/>\n<title>" << XmlEscape(document.title) << "</title>\n"
       << "<style>" << kStyle << "</style>\n</head>\n<body>\n"
-      << "<h1 class=\"" << VerdictClass(document.headline) << "\">" << XmlEscape(document.headline)
+      << "<h1 class=\"" << VerdictClass(document.headline) << "\">" << MathHtml(document.headline)
       << "</h1>\n";
   int figure_index = 0;
   for (const Section& section : document.sections) {
-    out << "<section>\n<h2>" << XmlEscape(section.title) << "</h2>\n";
+    out << "<section>\n<h2>" << MathHtml(section.title) << "</h2>\n";
     for (const Block& block : section.blocks) std::visit(HtmlBlock{out, figure_index}, block);
     out << "</section>\n";
   }
@@ -130,9 +132,9 @@ std::string RenderHtml(const Document& document) {
 
 std::string RenderMarkdown(const Document& document) {
   std::ostringstream out;
-  out << "# " << document.headline << "\n\n";
+  out << "# " << MathUnicode(document.headline) << "\n\n";
   for (const Section& section : document.sections) {
-    out << "## " << section.title << "\n\n";
+    out << "## " << MathUnicode(section.title) << "\n\n";
     for (const Block& block : section.blocks) std::visit(MarkdownBlock{out}, block);
   }
   return out.str();

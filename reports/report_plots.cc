@@ -90,7 +90,7 @@ PlotSpec AlphaPlot(const proofs::MezaResult& m) {
   script
       << "set xlabel 'α [1/s]'\nunset ytics\nset ytics ('sound (k_{iu})' 1, 'literal (k_{il})' 2)\n"
       << "set yrange [0.4:2.6]\nset xrange [0:" << 1.1 * std::max(x_max, 1e-9) << "]\n"
-      << "set grid xtics\nset key top right\n";
+      << "set grid xtics\nset key below horizontal\n";  // clear of the chosen α's label
   if (std::isfinite(m.alpha))
     script << "set arrow from " << m.alpha << ", graph 0 to " << m.alpha
            << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
@@ -105,7 +105,7 @@ PlotSpec AlphaPlot(const proofs::MezaResult& m) {
       "Feasible α of Meza (11) as the intersection over joints, under the sound "
       "reading (largest k_i, which decides) and the literal one (k_il), with the "
       "chosen α (dashed) [1/s].";
-  spec.height = 220;
+  spec.height = 250;
   spec.data = {{"alpha.dat", data.str()}};
   spec.script = script.str();
   return spec;

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -78,7 +79,7 @@ TEST(CertifyReport, MezaReportHasEverySectionParsesAndOpensWithTheVerdict) {
   for (const char* phrase : {"cicese-2dof",
                              "model hash",
                              "fuzzy-pid",
-                             "k_c (Coriolis)",
+                             "k<sub>c</sub> (Coriolis)",
                              "(11)",
                              "sound",
                              "literal",
@@ -139,6 +140,38 @@ TEST(CertifyReport, RejectedReportOpensWithTheFailingObligationAndItsNegativeMar
   EXPECT_THAT(first_line, StartsWith("# REJECTED"));
   EXPECT_THAT(first_line, HasSubstr("deciding obligation (10) joint 1 fails, margin -"));
   ExpectSectionsInOrder(md, "## ", "\n");
+  EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
+}
+
+// The bounds table names each method once, in a legend under it; the papers' subscripts are
+// HTML subscripts (Unicode in Markdown); the certified slice's reason is a sentence of its own;
+// the bounds section says where the bounds came from.
+TEST(CertifyReport, MethodsAreALegendSubscriptsRenderAndSentencesAreWhole) {
+  const auto dir = testing::ScratchDirectory("certify_report_text");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), report, 3);
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const std::string html = ReadFile(report / "report.html");
+  const std::string md = ReadFile(report / "report.md");
+  const auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  // One gravity method for both max|g_1| and max|g_2|, another for k_c: each said once.
+  EXPECT_EQ(count(md, "of ±g"), 1);
+  EXPECT_EQ(count(md, "hyperspherical angles"), 1);
+  EXPECT_THAT(md, HasSubstr("| [1] |"));
+  EXPECT_THAT(md, HasSubstr("- [1] "));
+  EXPECT_THAT(html, HasSubstr("λ<sub>m</sub>{K<sub>vσl</sub>}"));
+  EXPECT_EQ(count(html, "λ_m{"), 0);
+  EXPECT_THAT(md, HasSubstr("λₘ{K_vσl}"));
+  // The slice's reason follows "converged." as a sentence of its own, capitalised.
+  const std::string converged = "Every certified grid point converged. ";
+  const auto at = md.find(converged);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_TRUE(std::isupper(static_cast<unsigned char>(md[at + converged.size()]))) << md.substr(at, 80);
+  EXPECT_THAT(md, HasSubstr("Source: "));
   EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
 }
 
