@@ -161,7 +161,8 @@ double Scale(const std::vector<const Enclosure*>& enclosures) {
   return scale;
 }
 
-/// Checks the attained sides of one family: `value(witness, k)` is the k-th quantity in double.
+/// Compares attained sides with their quantities evaluated at the witnesses; keeps the first
+/// failure in `*failure` and skips the rest once there is one.
 class AttainedSides {
  public:
   AttainedSides(const models::JointBox& box, std::string* failure) : box_(box), failure_(failure) {}

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "analysis/basin.h"
@@ -131,8 +132,18 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
       ThrowNamingTheInput(reports::Validate(report_options), {});
       reports::CheckReportDirectory(options->report);
     }
-    if (!options->json.empty()) reports::CheckOutputFile(options->json, "--json");
-    if (!options->junit.empty()) reports::CheckOutputFile(options->junit, "--junit");
+    // A file inside the report directory waits for it: the report is written first.
+    const auto check_file = [&](const std::string& path, const std::string& option) {
+      const auto folder = [](const std::filesystem::path& p) {
+        return (std::filesystem::absolute(p) / "").lexically_normal();
+      };
+      if (!options->report.empty() &&
+          folder(std::filesystem::path(path).parent_path()) == folder(options->report))
+        return;
+      reports::CheckOutputFile(path, option);
+    };
+    if (!options->json.empty()) check_file(options->json, "--json");
+    if (!options->junit.empty()) check_file(options->junit, "--junit");
     const analysis::Config config = analysis::LoadConfig(options->config);
     if (!options->report.empty()) {
       analysis::BasinOptions basin;
@@ -171,14 +182,14 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     const reports::CertifyRecord record{reports::MakeProvenance(options->config), config, bounds,
                                         certificate, seconds, source};
     const nlohmann::json record_json = reports::ToJson(record);
-    if (!options->json.empty())
-      reports::WriteFileAtomically(options->json, reports::JsonText(record_json), "--json");
     if (!options->report.empty()) {
       const reports::Document report =
           reports::BuildCertifyReport(record, report_options);
       reports::WriteReportDirectory(options->report, report, record_json);
       std::cout << "report: " << options->report << "/report.html\n";
     }
+    if (!options->json.empty())
+      reports::WriteFileAtomically(options->json, reports::JsonText(record_json), "--json");
     if (!options->junit.empty()) {
       std::vector<proofs::Obligation> cases = certificate.theorem.obligations;
       proofs::Obligation verdict;

@@ -107,6 +107,17 @@ TEST_F(OutputFiles, RefusedInputCreatesNoReportDirectory) {
   EXPECT_THAT(not_a_directory.err, HasSubstr("--report"));
 }
 
+// --json and --junit may name files in the report directory that the run creates.
+TEST_F(OutputFiles, FilesInsideANewReportDirectoryAreWritten) {
+  const std::string report = Path("new-report");
+  const auto result = RunCli("certify " + kCertified + " --report '" + report + "/' --json '" + report +
+                             "/r.json' --junit '" + report + "/j.xml' --report-grid 3 --report-horizon 1");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(report + "/r.json"))["verdict"], "certified");
+  EXPECT_THAT(ReadFile(report + "/j.xml"), HasSubstr("</testsuites>"));
+  EXPECT_TRUE(fs::exists(report + "/report.html"));
+}
+
 // A robot name with bytes that are not UTF-8 (0xFF, a lone continuation byte 0x80): every JSON
 // output stays valid JSON, the bytes replaced by U+FFFD.
 TEST_F(OutputFiles, InvalidUtf8InTheRobotNameGivesValidJson) {
