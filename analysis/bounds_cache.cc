@@ -27,10 +27,14 @@ namespace {
 using nlohmann::json;
 
 /// Bumped whenever the file layout or the algorithms change what a key's result would be.
-constexpr int kFormatVersion = 7;  // 7: SHA-256 digest in the entry; 6: last-column caps on |M_in|; 5: rotational-energy floor under λ_min; 4: gravity relaxation caps g and ∂g/∂q; 3: k_c over (q, unit x)
+/// 7: SHA-256 digest in the entry; 6: last-column caps on |M_in|; 5: rotational-energy floor
+/// under λ_min; 4: gravity relaxation caps g and ∂g/∂q; 3: k_c over (q, unit x).
+constexpr int kFormatVersion = 7;
 
 /// Compact JSON, invalid UTF-8 (a robot name) replaced rather than thrown on.
-std::string Compact(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+std::string Compact(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 /// "sha256:" and the digest of `entry` without its "digest" member.
 std::string DigestOf(json entry) {
@@ -143,7 +147,8 @@ constexpr double kWitnessSlack = 1e-6;
 bool InBox(const Eigen::VectorXd& w, const models::JointBox& box) {
   if (w.size() != box.lower.size()) return false;
   for (Eigen::Index i = 0; i < w.size(); ++i)
-    if (!(w[i] >= box.lower[i] - kWitnessSlack && w[i] <= box.upper[i] + kWitnessSlack)) return false;
+    if (!(w[i] >= box.lower[i] - kWitnessSlack && w[i] <= box.upper[i] + kWitnessSlack))
+      return false;
   return true;
 }
 
@@ -178,10 +183,11 @@ class AttainedSides {
     const double attained = e.extreme == Extreme::kMaximum ? e.lower : e.upper;
     const double at_witness = value(e.witness);
     const double tolerance =
-        kAttainedRelativeTolerance * std::max(std::abs(at_witness), std::abs(attained)) + 1e-12 * scale;
+        kAttainedRelativeTolerance * std::max(std::abs(at_witness), std::abs(attained)) +
+        1e-12 * scale;
     if (!(std::abs(at_witness - attained) <= tolerance))
-      *failure_ = name + ": " + Exact(at_witness) + " at its witness, but the entry's attained side is " +
-                  Exact(attained);
+      *failure_ = name + ": " + Exact(at_witness) +
+                  " at its witness, but the entry's attained side is " + Exact(attained);
   }
 
   /// Checks that the attained side of `e` (a maximum) is at most `cap(e.witness)`.
@@ -205,7 +211,8 @@ class AttainedSides {
 
 double SpectralNorm(const Eigen::MatrixXd& symmetric) {
   const Eigen::VectorXd eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly).eigenvalues();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly)
+          .eigenvalues();
   return eigenvalues.cwiseAbs().maxCoeff();
 }
 
@@ -229,11 +236,17 @@ std::string CheckDerivedValues(const JointSpaceBounds& b) {
     }
     return "";
   };
-  if (std::string s = sums("gravity_jacobian_row_sum", b.gravity_jacobian_row_sum, b.gravity_jacobian_abs_max); !s.empty()) return s;
-  if (std::string s = sums("inertia_row_sum", b.inertia_row_sum, b.inertia_abs_max); !s.empty()) return s;
+  if (std::string s =
+          sums("gravity_jacobian_row_sum", b.gravity_jacobian_row_sum, b.gravity_jacobian_abs_max);
+      !s.empty())
+    return s;
+  if (std::string s = sums("inertia_row_sum", b.inertia_row_sum, b.inertia_abs_max); !s.empty())
+    return s;
   std::vector<std::pair<std::string, const Enclosure*>> all = {
-      {"gravity_lipschitz", &b.gravity_lipschitz}, {"inertia_eigen_min", &b.inertia_eigen_min},
-      {"inertia_eigen_max", &b.inertia_eigen_max}, {"coriolis_constant", &b.coriolis_constant}};
+      {"gravity_lipschitz", &b.gravity_lipschitz},
+      {"inertia_eigen_min", &b.inertia_eigen_min},
+      {"inertia_eigen_max", &b.inertia_eigen_max},
+      {"coriolis_constant", &b.coriolis_constant}};
   for (int i = 0; i < n; ++i) {
     all.push_back({Entry("gravity_abs_max", i), &b.gravity_abs_max[i]});
     all.push_back({Entry("gravity_jacobian_row_sum", i), &b.gravity_jacobian_row_sum[i]});
@@ -383,8 +396,8 @@ std::optional<JointSpaceBounds> DeserializeBounds(const std::string& text, const
   }
 }
 
-std::string CheckAttainedSides(const models::RobotModel<double>& robot,
-                               const models::JointBox& box, const JointSpaceBounds& b) {
+std::string CheckAttainedSides(const models::RobotModel<double>& robot, const models::JointBox& box,
+                               const JointSpaceBounds& b) {
   if (b.model_hash != models::ModelHash(robot)) return "model_hash: not this robot's";
   if (b.box.lower != box.lower || b.box.upper != box.upper) return "box: not this run's box";
   if (std::string derived = CheckDerivedValues(b); !derived.empty()) return derived;
@@ -401,18 +414,23 @@ std::string CheckAttainedSides(const models::RobotModel<double>& robot,
     check.Equal(Entry("gravity_abs_max", i), b.gravity_abs_max[i], Scale(gravity),
                 [&](const Eigen::VectorXd& q) { return std::abs(models::Gravity(robot, q)[i]); });
     for (int j = 0; j < n; ++j) {
-      check.Equal(Entry("gravity_jacobian_abs_max", i, j), b.gravity_jacobian_abs_max[i][j], Scale(jacobian),
-                  [&](const Eigen::VectorXd& q) { return std::abs(models::GravityJacobian(robot, q)(i, j)); });
-      check.Equal(Entry("inertia_abs_max", i, j), b.inertia_abs_max[i][j], Scale(inertia),
-                  [&](const Eigen::VectorXd& q) { return std::abs(models::Inertia(robot, q)(i, j)); });
+      check.Equal(Entry("gravity_jacobian_abs_max", i, j), b.gravity_jacobian_abs_max[i][j],
+                  Scale(jacobian), [&](const Eigen::VectorXd& q) {
+                    return std::abs(models::GravityJacobian(robot, q)(i, j));
+                  });
+      check.Equal(
+          Entry("inertia_abs_max", i, j), b.inertia_abs_max[i][j], Scale(inertia),
+          [&](const Eigen::VectorXd& q) { return std::abs(models::Inertia(robot, q)(i, j)); });
     }
   }
-  check.Equal("gravity_lipschitz", b.gravity_lipschitz, Scale(jacobian), [&](const Eigen::VectorXd& q) {
-    const Eigen::MatrixXd G = models::GravityJacobian(robot, q);
-    return SpectralNorm(0.5 * (G + G.transpose()));
-  });
+  check.Equal("gravity_lipschitz", b.gravity_lipschitz, Scale(jacobian),
+              [&](const Eigen::VectorXd& q) {
+                const Eigen::MatrixXd G = models::GravityJacobian(robot, q);
+                return SpectralNorm(0.5 * (G + G.transpose()));
+              });
   auto eigenvalues = [&](const Eigen::VectorXd& q) {
-    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(models::Inertia(robot, q), Eigen::EigenvaluesOnly)
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(models::Inertia(robot, q),
+                                                          Eigen::EigenvaluesOnly)
         .eigenvalues();
   };
   check.Equal("inertia_eigen_max", b.inertia_eigen_max, Scale(inertia),
@@ -423,7 +441,8 @@ std::string CheckAttainedSides(const models::RobotModel<double>& robot,
   // ‖(xᵀΓ_k x)_k‖ ≤ sqrt(Σ_k ‖Γ_k‖₂²) for every unit x (Cauchy–Schwarz).
   check.AtMost("coriolis_constant", b.coriolis_constant, [&](const Eigen::VectorXd& q) {
     double sum = 0.0;
-    for (const Eigen::MatrixXd& gamma : models::Christoffel(robot, q)) sum += std::pow(SpectralNorm(gamma), 2);
+    for (const Eigen::MatrixXd& gamma : models::Christoffel(robot, q))
+      sum += std::pow(SpectralNorm(gamma), 2);
     return std::sqrt(sum);
   });
   return failure;
@@ -446,10 +465,12 @@ JointSpaceBounds CachedJointSpaceBounds(const models::RobotModel<double>& robot,
     b.cache_message = s.message;
     return b;
   };
-  const std::filesystem::path directory = cache.directory.empty() ? DefaultCacheDirectory() : cache.directory;
+  const std::filesystem::path directory =
+      cache.directory.empty() ? DefaultCacheDirectory() : cache.directory;
   if (directory.empty() || (!cache.read && !cache.write))
-    return done(ComputeJointSpaceBounds(robot, box, options, progress),
-                directory.empty() ? "cache: no directory (set XDG_CACHE_HOME or HOME)" : "cache: not used");
+    return done(
+        ComputeJointSpaceBounds(robot, box, options, progress),
+        directory.empty() ? "cache: no directory (set XDG_CACHE_HOME or HOME)" : "cache: not used");
   const std::string key = BoundsCacheKey(robot, box, options);
   const std::filesystem::path path = BoundsCachePath(directory, key);
   if (cache.read) {
@@ -471,10 +492,12 @@ JointSpaceBounds CachedJointSpaceBounds(const models::RobotModel<double>& robot,
     }
   }
   JointSpaceBounds b = ComputeJointSpaceBounds(robot, box, options, progress);
-  const std::string prefix =
-      s.rejected.empty() ? "cache: " : "cache: entry " + path.string() + " refused: " + s.rejected + "; recomputed; ";
+  const std::string prefix = s.rejected.empty() ? "cache: "
+                                                : "cache: entry " + path.string() +
+                                                      " refused: " + s.rejected + "; recomputed; ";
   if (!cache.write)
-    return done(std::move(b), prefix + "read only, nothing written" + (s.rejected.empty() ? " (no entry " + path.string() + ")" : ""));
+    return done(std::move(b), prefix + "read only, nothing written" +
+                                  (s.rejected.empty() ? " (no entry " + path.string() + ")" : ""));
   const std::string text = SerializeBounds(b, key);
   if (const std::string error = WriteAtomically(path, text); !error.empty())
     return done(std::move(b), prefix + "could not write " + path.string() + ": " + error);

@@ -35,11 +35,11 @@ struct CacheOptions {
 
 /// Where a set of bounds came from: computed by this run, or read from a cache entry.
 struct BoundsSource {
-  bool from_cache{false};     ///< read from `file` (all checks passed) instead of computed
-  std::filesystem::path file; ///< the entry read or written; empty when none was
-  std::string digest;         ///< "sha256:<64 hex digits>" of that entry; empty when none
-  std::string rejected;       ///< why an existing entry was not used; empty when none was refused
-  std::string message;        ///< one line for the reader, e.g. "cache: hit PATH (sha256:…)"
+  bool from_cache{false};      ///< read from `file` (all checks passed) instead of computed
+  std::filesystem::path file;  ///< the entry read or written; empty when none was
+  std::string digest;          ///< "sha256:<64 hex digits>" of that entry; empty when none
+  std::string rejected;        ///< why an existing entry was not used; empty when none was refused
+  std::string message;         ///< one line for the reader, e.g. "cache: hit PATH (sha256:…)"
 };
 
 /// `$XDG_CACHE_HOME/robocert` when XDG_CACHE_HOME is set and absolute, else
@@ -82,8 +82,8 @@ inline constexpr double kAttainedRelativeTolerance = 1e-9;
 /// only the configuration, the attained side is at most sqrt(Σ_k ‖Γ_k(q)‖₂²) there; the row
 /// sums are exactly SumOfExtremes of their rows; every gap is RelativeGap of its sides.
 /// "" when all hold, else the first failure ("inertia_abs_max[0][1]: …").
-std::string CheckAttainedSides(const models::RobotModel<double>& robot,
-                               const models::JointBox& box, const JointSpaceBounds& bounds);
+std::string CheckAttainedSides(const models::RobotModel<double>& robot, const models::JointBox& box,
+                               const JointSpaceBounds& bounds);
 
 /// ComputeJointSpaceBounds through the cache: an entry that passes every check (file comment)
 /// is returned with `from_cache` true; otherwise the bounds are computed and (when

@@ -11,13 +11,15 @@ void AddCacheOptions(CLI::App* command, CacheArguments* arguments) {
   CLI::Option* no_cache = command->add_flag(
       "--no-cache", arguments->no_cache,
       "compute the bounds; read and write no cache (the way a gate that trusts no cache runs)");
-  command->add_option("--cache-dir", arguments->directory,
-                      "the bounds cache's directory (default: $XDG_CACHE_HOME/robocert, else "
-                      "~/.cache/robocert)")
+  command
+      ->add_option("--cache-dir", arguments->directory,
+                   "the bounds cache's directory (default: $XDG_CACHE_HOME/robocert, else "
+                   "~/.cache/robocert)")
       ->check(NonEmpty())
       ->excludes(no_cache);
-  command->add_flag("--cache-read-only", arguments->read_only,
-                    "read cached bounds but never write any (a cache a trusted job fills)")
+  command
+      ->add_flag("--cache-read-only", arguments->read_only,
+                 "read cached bounds but never write any (a cache a trusted job fills)")
       ->excludes(no_cache);
 }
 
@@ -36,7 +38,8 @@ bool WarnAboutCache(const analysis::BoundsSource& source) {
   return true;
 }
 
-void ThrowNamingTheInput(const std::string& message, const std::map<std::string, TypedAt>& typed_at) {
+void ThrowNamingTheInput(const std::string& message,
+                         const std::map<std::string, TypedAt>& typed_at) {
   if (message.empty()) return;
   const size_t equals = message.find(" = "), colon = message.find(": ", equals);
   if (equals == std::string::npos || colon == std::string::npos)

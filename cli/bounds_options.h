@@ -4,10 +4,9 @@
 /// cache's (--no-cache, --cache-dir, --cache-read-only) and the validation of the bounds'
 /// options under the names the user typed.
 
+#include <CLI/CLI.hpp>
 #include <map>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "analysis/bounds_cache.h"
 #include "analysis/joint_space_bounds.h"
@@ -42,6 +41,7 @@ struct TypedAt {
 /// reports::Validate), naming where the user typed the value: `typed_at` maps FIELD to it; an
 /// unmapped FIELD that is an option ("--report-grid") is named as such, any other as the
 /// message names it. Does nothing when `message` is empty.
-void ThrowNamingTheInput(const std::string& message, const std::map<std::string, TypedAt>& typed_at);
+void ThrowNamingTheInput(const std::string& message,
+                         const std::map<std::string, TypedAt>& typed_at);
 
 }  // namespace robocert::cli

@@ -28,8 +28,9 @@ std::vector<Piece> Split(const std::u32string& text) {
     const char32_t c = text[i];
     size_t base = i;  // the symbol before '_', over its combining marks
     while (base > 0 && IsCombining(text[base - 1])) --base;
-    const bool one_letter = c == '_' && base > 0 && IsLetter(text[base - 1]) &&
-                            (base < 2 || (!IsLetterOrDigit(text[base - 2]) && text[base - 2] != '_'));
+    const bool one_letter =
+        c == '_' && base > 0 && IsLetter(text[base - 1]) &&
+        (base < 2 || (!IsLetterOrDigit(text[base - 2]) && text[base - 2] != '_'));
     if (!one_letter || i + 1 >= text.size()) {
       pieces.back().text += c;
       continue;
@@ -61,10 +62,10 @@ std::vector<Piece> Split(const std::u32string& text) {
 
 const std::map<char32_t, char32_t>& Subscripts() {
   static const std::map<char32_t, char32_t> table = {
-      {'0', U'₀'}, {'1', U'₁'}, {'2', U'₂'}, {'3', U'₃'}, {'4', U'₄'}, {'5', U'₅'}, {'6', U'₆'},
-      {'7', U'₇'}, {'8', U'₈'}, {'9', U'₉'}, {'a', U'ₐ'}, {'e', U'ₑ'}, {'h', U'ₕ'}, {'i', U'ᵢ'},
-      {'j', U'ⱼ'}, {'k', U'ₖ'}, {'l', U'ₗ'}, {'m', U'ₘ'}, {'n', U'ₙ'}, {'o', U'ₒ'}, {'p', U'ₚ'},
-      {'r', U'ᵣ'}, {'s', U'ₛ'}, {'t', U'ₜ'}, {'u', U'ᵤ'}, {'v', U'ᵥ'}, {'x', U'ₓ'}, {U'β', U'ᵦ'},
+      {'0', U'₀'},  {'1', U'₁'},  {'2', U'₂'},  {'3', U'₃'}, {'4', U'₄'}, {'5', U'₅'}, {'6', U'₆'},
+      {'7', U'₇'},  {'8', U'₈'},  {'9', U'₉'},  {'a', U'ₐ'}, {'e', U'ₑ'}, {'h', U'ₕ'}, {'i', U'ᵢ'},
+      {'j', U'ⱼ'},  {'k', U'ₖ'},  {'l', U'ₗ'},  {'m', U'ₘ'}, {'n', U'ₙ'}, {'o', U'ₒ'}, {'p', U'ₚ'},
+      {'r', U'ᵣ'},  {'s', U'ₛ'},  {'t', U'ₜ'},  {'u', U'ᵤ'}, {'v', U'ᵥ'}, {'x', U'ₓ'}, {U'β', U'ᵦ'},
       {U'γ', U'ᵧ'}, {U'ρ', U'ᵨ'}, {U'φ', U'ᵩ'}, {U'χ', U'ᵪ'}};
   return table;
 }

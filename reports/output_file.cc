@@ -61,21 +61,25 @@ void CheckOutputFile(const std::string& path, const std::string& option) {
   const fs::path directory = DirectoryOf(path);
   if (!fs::is_directory(directory, error))
     Refuse(option, expected, path, "no directory " + directory.string());
-  if (!Writable(directory)) Refuse(option, expected, path, directory.string() + ": " + std::strerror(errno));
+  if (!Writable(directory))
+    Refuse(option, expected, path, directory.string() + ": " + std::strerror(errno));
 }
 
 void CheckOutputDirectory(const std::string& dir, const std::string& option) {
   const std::string expected = "a writable directory";
   std::error_code error;
   fs::path existing = fs::absolute(dir, error);
-  while (!fs::exists(existing, error) && existing.has_parent_path() && existing != existing.parent_path())
+  while (!fs::exists(existing, error) && existing.has_parent_path() &&
+         existing != existing.parent_path())
     existing = existing.parent_path();
   if (!fs::is_directory(existing, error))
     Refuse(option, expected, dir, existing.string() + " is not a directory");
-  if (!Writable(existing)) Refuse(option, expected, dir, existing.string() + ": " + std::strerror(errno));
+  if (!Writable(existing))
+    Refuse(option, expected, dir, existing.string() + ": " + std::strerror(errno));
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text, const std::string& option) {
+void WriteFileAtomically(const std::string& path, const std::string& text,
+                         const std::string& option) {
   const std::string expected = "a writable file";
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
@@ -96,7 +100,8 @@ void WriteFileAtomically(const std::string& path, const std::string& text, const
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) Refuse(option, expected, path, std::strerror(errno));
   std::string reason = WriteAndClose(fd, text);
-  if (reason.empty() && std::rename(temporary.c_str(), path.c_str()) != 0) reason = std::strerror(errno);
+  if (reason.empty() && std::rename(temporary.c_str(), path.c_str()) != 0)
+    reason = std::strerror(errno);
   if (!reason.empty()) {
     fs::remove(temporary, error);
     Refuse(option, expected, path, reason);

@@ -22,6 +22,7 @@ void CheckOutputDirectory(const std::string& dir, const std::string& option);
 /// target (a device, a FIFO) is written in place, never renamed over. Every write and the close
 /// are checked. @throws InputError naming `option`, the file and the system's reason (e.g. "No
 /// space left on device"); no temporary file is left behind.
-void WriteFileAtomically(const std::string& path, const std::string& text, const std::string& option);
+void WriteFileAtomically(const std::string& path, const std::string& text,
+                         const std::string& option);
 
 }  // namespace robocert::reports

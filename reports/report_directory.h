@@ -15,9 +15,9 @@ namespace robocert::reports {
 /// naming `option` and the reason otherwise.
 void CheckReportDirectory(const std::string& dir, const std::string& option = "--report");
 
-/// Creates `dir` when needed and writes the files, each atomically (output_file.h). Plots that are absent are not written (the
-/// report says so). @throws InputError naming `option` (e.g. "--report") and the reason when
-/// the directory cannot be created or a file cannot be written.
+/// Creates `dir` when needed and writes the files, each atomically (output_file.h). Plots that are
+/// absent are not written (the report says so). @throws InputError naming `option` (e.g.
+/// "--report") and the reason when the directory cannot be created or a file cannot be written.
 void WriteReportDirectory(const std::string& dir, const Document& document,
                           const nlohmann::json& record, const std::string& option = "--report");
 

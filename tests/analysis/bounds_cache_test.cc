@@ -15,7 +15,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "analysis/sha256.h"
@@ -256,7 +255,9 @@ TEST_F(BoundsCacheTest, TamperedEntriesAreRefusedRecomputedAndSaid) {
       e["upper"] = LowerExponent(e["upper"].get<std::string>());
     }
   };
-  const auto move_witness = [](nlohmann::json& j) { j["inertia_abs_max"][0][1]["witness"][1] = "0x1p-1"; };
+  const auto move_witness = [](nlohmann::json& j) {
+    j["inertia_abs_max"][0][1]["witness"][1] = "0x1p-1";
+  };
   const auto lower_attained = [](nlohmann::json& j) {
     auto& lower = j["gravity_abs_max"][1]["lower"];
     lower = LowerExponent(lower.get<std::string>());
@@ -272,10 +273,12 @@ TEST_F(BoundsCacheTest, TamperedEntriesAreRefusedRecomputedAndSaid) {
   const std::vector<Case> cases = {
       {"a number edited", Tampered(good, halve_row_sum, false), "digest does not match"},
       {"the digest edited", Tampered(good, edit_digest, false), "digest does not match"},
-      {"a number edited, re-signed", Tampered(good, halve_row_sum, true), "gravity_jacobian_row_sum[0]"},
+      {"a number edited, re-signed", Tampered(good, halve_row_sum, true),
+       "gravity_jacobian_row_sum[0]"},
       {"a row edited, re-signed", Tampered(good, halve_row, true), "at its witness"},
       {"a witness moved, re-signed", Tampered(good, move_witness, true), "inertia_abs_max[0][1]"},
-      {"an attained side lowered, re-signed", Tampered(good, lower_attained, true), "gravity_abs_max[1]"},
+      {"an attained side lowered, re-signed", Tampered(good, lower_attained, true),
+       "gravity_abs_max[1]"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -288,7 +291,8 @@ TEST_F(BoundsCacheTest, TamperedEntriesAreRefusedRecomputedAndSaid) {
     EXPECT_THAT(again.cache_message, HasSubstr("refused"));
     ExpectSameBounds(truth, again);
     // The recomputed entry replaced the tampered one (its wall times differ from `good`'s).
-    EXPECT_TRUE(DeserializeBounds(Read(Entry()), BoundsCacheKey(robot_, box_, options_)).has_value());
+    EXPECT_TRUE(
+        DeserializeBounds(Read(Entry()), BoundsCacheKey(robot_, box_, options_)).has_value());
     EXPECT_EQ(source.digest, EntryDigest(Read(Entry())));
   }
 }
@@ -305,9 +309,12 @@ TEST_F(BoundsCacheTest, ReadOnlyCacheReadsButNeverWrites) {
   BoundsSource source;
   EXPECT_TRUE(CachedJointSpaceBounds(robot_, box_, options_, read_only, {}, &source).from_cache);
   EXPECT_EQ(source.file, Entry());
-  Write(Entry(), Tampered(good, [](nlohmann::json& j) { j["gravity_abs_max"][0]["upper"] = "0x1p-9"; }, false));
+  Write(Entry(),
+        Tampered(
+            good, [](nlohmann::json& j) { j["gravity_abs_max"][0]["upper"] = "0x1p-9"; }, false));
   const std::string tampered = Read(Entry());
-  const JointSpaceBounds recomputed = CachedJointSpaceBounds(robot_, box_, options_, read_only, {}, &source);
+  const JointSpaceBounds recomputed =
+      CachedJointSpaceBounds(robot_, box_, options_, read_only, {}, &source);
   EXPECT_FALSE(recomputed.from_cache);
   EXPECT_THAT(source.rejected, HasSubstr("digest"));
   EXPECT_EQ(Read(Entry()), tampered) << "a read-only cache is left as it is";

@@ -3,13 +3,12 @@
 // valid for a robot name that is not UTF-8, options are named as typed, and the bounds cache's
 // options (--cache-dir, --cache-read-only, --no-cache) and its refusal of a tampered entry.
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_cli.h"
@@ -64,8 +63,8 @@ TEST_F(OutputFiles, FullDeviceIsExitTwoNamingTheFile) {
 }
 
 TEST_F(OutputFiles, FullStandardOutputIsExitTwo) {
-  const std::string command = std::string("'") + ROBOCERT_CLI + "' model pendulum --json >/dev/full 2>'" +
-                              Path("err") + "'";
+  const std::string command = std::string("'") + ROBOCERT_CLI +
+                              "' model pendulum --json >/dev/full 2>'" + Path("err") + "'";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
@@ -84,8 +83,8 @@ TEST_F(OutputFiles, MissingDirectoryIsExitTwoForEveryOutput) {
 }
 
 TEST_F(OutputFiles, OutputsAreWholeFilesAndNoTemporaryIsLeft) {
-  const auto result = RunCli("certify " + kCertified + " --json '" + Path("r.json") + "' --junit '" +
-                             Path("j.xml") + "'");
+  const auto result = RunCli("certify " + kCertified + " --json '" + Path("r.json") +
+                             "' --junit '" + Path("j.xml") + "'");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(nlohmann::json::parse(ReadFile(Path("r.json")))["verdict"], "certified");
   EXPECT_THAT(ReadFile(Path("j.xml")), HasSubstr("</testsuites>"));
@@ -99,7 +98,8 @@ TEST_F(OutputFiles, OutputsAreWholeFilesAndNoTemporaryIsLeft) {
 
 TEST_F(OutputFiles, RefusedInputCreatesNoReportDirectory) {
   const std::string report = Path("new/report");
-  const auto result = RunCli("certify tests/data/certify/bad-certify-key.yaml --report '" + report + "'");
+  const auto result =
+      RunCli("certify tests/data/certify/bad-certify-key.yaml --report '" + report + "'");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_FALSE(fs::exists(Path("new")));
   const auto not_a_directory = RunCli("certify " + kCertified + " --report /dev/full/x");
@@ -110,8 +110,9 @@ TEST_F(OutputFiles, RefusedInputCreatesNoReportDirectory) {
 // --json and --junit may name files in the report directory that the run creates.
 TEST_F(OutputFiles, FilesInsideANewReportDirectoryAreWritten) {
   const std::string report = Path("new-report");
-  const auto result = RunCli("certify " + kCertified + " --report '" + report + "/' --json '" + report +
-                             "/r.json' --junit '" + report + "/j.xml' --report-grid 3 --report-horizon 1");
+  const auto result =
+      RunCli("certify " + kCertified + " --report '" + report + "/' --json '" + report +
+             "/r.json' --junit '" + report + "/j.xml' --report-grid 3 --report-horizon 1");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(nlohmann::json::parse(ReadFile(report + "/r.json"))["verdict"], "certified");
   EXPECT_THAT(ReadFile(report + "/j.xml"), HasSubstr("</testsuites>"));
@@ -137,7 +138,8 @@ TEST_F(OutputFiles, InvalidUtf8InTheRobotNameGivesValidJson) {
   const auto certify = RunCli("certify '" + Path("config.yaml") + "' --no-cache --json '" +
                               Path("r.json") + "' --report '" + Path("report") + "'");
   EXPECT_EQ(certify.exit_code, 0) << certify.err;
-  EXPECT_EQ(nlohmann::json::parse(ReadFile(Path("r.json")))["robot"], "pend\xEF\xBF\xBD\xEF\xBF\xBDulum");
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(Path("r.json")))["robot"],
+            "pend\xEF\xBF\xBD\xEF\xBF\xBDulum");
   EXPECT_NO_THROW(nlohmann::json::parse(ReadFile(Path("report/record.json"))));
 }
 
@@ -152,7 +154,8 @@ TEST_F(OutputFiles, OptionsAreNamedAsTyped) {
   EXPECT_EQ(bounds.exit_code, 2);
   EXPECT_THAT(bounds.err, HasSubstr("--time-limit"));
   EXPECT_THAT(bounds.err, Not(HasSubstr("bounds.time_limit")));
-  const auto grid = RunCli("certify " + kCertified + " --report '" + Path("r") + "' --report-grid 2");
+  const auto grid =
+      RunCli("certify " + kCertified + " --report '" + Path("r") + "' --report-grid 2");
   EXPECT_EQ(grid.exit_code, 2);
   EXPECT_THAT(grid.err, HasSubstr("--report-grid: expected in 3..401, got 2"));
 }
@@ -161,7 +164,8 @@ TEST_F(OutputFiles, OptionsAreNamedAsTyped) {
 // Σ_j max|∂g_1/∂q_j| = 42.1 N·m/rad); halving that sum in the cache would certify it.
 TEST_F(OutputFiles, TamperedCacheEntryCannotTurnARejectionIntoACertificate) {
   const std::string cache = Path("cache");
-  const std::string args = "certify " + kRejected + " --cache-dir '" + cache + "' --json '" + Path("r.json") + "'";
+  const std::string args =
+      "certify " + kRejected + " --cache-dir '" + cache + "' --json '" + Path("r.json") + "'";
   const auto first = RunCli(args);
   ASSERT_EQ(first.exit_code, 1) << first.err;
   ASSERT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 1);
@@ -191,18 +195,21 @@ TEST_F(OutputFiles, TamperedCacheEntryCannotTurnARejectionIntoACertificate) {
 
 TEST_F(OutputFiles, ReadOnlyAndNoCacheWriteNothing) {
   const std::string cache = Path("cache");
-  const auto read_only = RunCli("certify " + kCertified + " --cache-dir '" + cache + "' --cache-read-only");
+  const auto read_only =
+      RunCli("certify " + kCertified + " --cache-dir '" + cache + "' --cache-read-only");
   EXPECT_EQ(read_only.exit_code, 0) << read_only.err;
   EXPECT_FALSE(fs::exists(cache));
   EXPECT_THAT(read_only.out, HasSubstr("bounds: computed now"));
   const auto fill = RunCli("bounds cicese-2dof --cache-dir '" + cache + "' --rel-gap 1e-2");
   ASSERT_EQ(fill.exit_code, 0) << fill.err;
-  const auto hit = RunCli("bounds cicese-2dof --cache-dir '" + cache + "' --rel-gap 1e-2 --cache-read-only --json");
+  const auto hit = RunCli("bounds cicese-2dof --cache-dir '" + cache +
+                          "' --rel-gap 1e-2 --cache-read-only --json");
   ASSERT_EQ(hit.exit_code, 0) << hit.err;
   EXPECT_TRUE(nlohmann::json::parse(hit.out)["from_cache"].get<bool>());
   const auto both = RunCli("certify " + kCertified + " --no-cache --cache-read-only");
   EXPECT_EQ(both.exit_code, 2);
-  const auto no_cache = RunCli("certify " + kCertified + " --no-cache --json '" + Path("r.json") + "'");
+  const auto no_cache =
+      RunCli("certify " + kCertified + " --no-cache --json '" + Path("r.json") + "'");
   EXPECT_EQ(no_cache.exit_code, 0);
   const nlohmann::json source = nlohmann::json::parse(ReadFile(Path("r.json")))["bounds_source"];
   EXPECT_TRUE(source["computed_now"].get<bool>());

@@ -170,7 +170,8 @@ TEST(CertifyReport, MethodsAreALegendSubscriptsRenderAndSentencesAreWhole) {
   const std::string converged = "Every certified grid point converged. ";
   const auto at = md.find(converged);
   ASSERT_NE(at, std::string::npos);
-  EXPECT_TRUE(std::isupper(static_cast<unsigned char>(md[at + converged.size()]))) << md.substr(at, 80);
+  EXPECT_TRUE(std::isupper(static_cast<unsigned char>(md[at + converged.size()])))
+      << md.substr(at, 80);
   EXPECT_THAT(md, HasSubstr("Source: "));
   EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
 }

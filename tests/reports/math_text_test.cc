@@ -18,12 +18,13 @@ TEST(MathText, SubscriptsAsHtml) {
 }
 
 TEST(MathText, SubscriptsAsUnicodeWhereEveryCharacterHasOne) {
-  EXPECT_EQ(MathUnicode("λ_m{K_vσl}"), "λₘ{K_vσl}");  // σ has no subscript form
+  EXPECT_EQ(MathUnicode("λ_m{K_vσl}"), "λₘ{K_vσl}");             // σ has no subscript form
   EXPECT_EQ(MathUnicode("k_p, k_c α, M_12"), "kₚ, k_c α, M₁₂");  // nor has c
 }
 
 TEST(MathText, KeyNamesAndPlainUnderscoresStayAsTyped) {
-  for (const std::string text : {"certify.rel_gap", "bounds_source", "snake_case_name", "a _ b", "x_"}) {
+  for (const std::string text :
+       {"certify.rel_gap", "bounds_source", "snake_case_name", "a _ b", "x_"}) {
     EXPECT_EQ(MathHtml(text), text);
     EXPECT_EQ(MathUnicode(text), text);
   }
@@ -31,9 +32,9 @@ TEST(MathText, KeyNamesAndPlainUnderscoresStayAsTyped) {
 
 TEST(Utf8, InvalidSequencesBecomeReplacementCharacters) {
   EXPECT_EQ(ValidUtf8("pend\xff\x80ulum"), "pend\xEF\xBF\xBD\xEF\xBF\xBDulum");
-  EXPECT_EQ(ValidUtf8("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
+  EXPECT_EQ(ValidUtf8("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // overlong '/'
   EXPECT_EQ(ValidUtf8("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
-  EXPECT_EQ(ValidUtf8("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // truncated
+  EXPECT_EQ(ValidUtf8("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // truncated
   EXPECT_EQ(ValidUtf8("λ ‖∂g/∂q‖₂ 𝔼"), "λ ‖∂g/∂q‖₂ 𝔼");  // 2-, 3- and 4-byte sequences kept
   EXPECT_EQ(XmlEscape("a\xff<"), "a\xEF\xBF\xBD&lt;");
 }
