@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/json_eigen.h"
 #include "models/catalog.h"
+#include "reports/json_values.h"
 
 namespace robocert::cli {
 namespace {
@@ -125,7 +126,7 @@ void AddModelCommand(CLI::App& app, int* exit_code) {
   command->callback([=] {
     const models::LoadedRobot robot = models::LoadRobotSpec(*spec);
     if (*json)
-      std::cout << ModelJson(robot).dump(2) << "\n";
+      std::cout << reports::JsonText(ModelJson(robot));
     else
       PrintModel(robot);
     *exit_code = kOk;
