@@ -40,21 +40,34 @@ SimulationMetrics ComputeMetrics(const SimulationTrace& trace, const Task& task,
   if (const std::string m = Validate(options); !m.empty()) throw std::invalid_argument(m);
   const int n = static_cast<int>(trace.q.rows());
   const int N = trace.samples();
-  if (N < 2) throw std::invalid_argument("metrics: the trace has fewer than 2 samples");
   const double eps = 1e-9;
   SimulationMetrics out;
+  if (N < 2 && !trace.stopped.empty()) {  // stopped at its start: nothing to measure
+    out.l2 = Eigen::VectorXd::Zero(n);
+    out.max_abs_torque = Eigen::VectorXd::Zero(n);
+    if (N == 1) out.max_abs_torque = trace.tau.col(0).cwiseAbs();
+    return out;
+  }
+  if (N < 2) throw std::invalid_argument("metrics: the trace has fewer than 2 samples");
   out.l2 = Eigen::VectorXd::Zero(n);
   out.max_abs_torque = trace.tau.cwiseAbs().rowwise().maxCoeff();
   out.converged = true;
   Eigen::VectorXd ise_total = Eigen::VectorXd::Zero(n);
+  int first = 0;  // carried from step to step: one pass over the trace for all steps
   for (int k = 0; k < task.steps(); ++k) {
     const double t0 = task.start_times[k];
     const double t1 = std::min(task.StepEnd(k), trace.t[N - 1]);
-    int first = 0;
     while (first < N && trace.t[first] < t0 - eps) ++first;
     int last = first;
     while (last + 1 < N && trace.t[last + 1] <= t1 + eps) ++last;
-    if (first >= N || last <= first) continue;  // the trace ends before this step
+    if (first >= N || last <= first) {  // the trace ends before this step
+      out.converged = false;
+      continue;
+    }
+    // A step the run did not finish, or on which a joint left its limits, did not converge.
+    const bool cut = !trace.stopped.empty() && task.StepEnd(k) > trace.t[N - 1] + eps;
+    const auto& exit = trace.left_limits;
+    const bool left = exit && !exit->stop && exit->t >= t0 - eps && exit->t <= t1 + eps;
     for (int j = 0; j < n; ++j) {
       StepMetrics s;
       s.step = k;
@@ -83,7 +96,7 @@ SimulationMetrics ComputeMetrics(const SimulationTrace& trace, const Task& task,
       const double duration = s.end_time - s.start_time;
       s.l2 = duration > 0.0 ? std::sqrt(s.ise / duration) : 0.0;
       s.steady_state_error = e(last);
-      s.converged = std::abs(s.steady_state_error) <= s.band;
+      s.converged = std::abs(s.steady_state_error) <= s.band && !cut && !left;
 
       // Rise time and overshoot, on the normalised progress y = (q − q(t_k)) / Δ.
       if (size > options.settling_floor) {

@@ -27,6 +27,21 @@ std::string Field(const std::string& name, double value, const std::string& rule
   return out.str();
 }
 
+// Thrown inside a run when it cannot or may not go on; the run's trace ends at its last sample
+// and SimulationTrace::stopped holds `reason`.
+struct Stopped {
+  std::string reason;
+};
+
+std::string At(double t) {
+  std::ostringstream out;
+  out << " at t = " << t << " s";
+  return out.str();
+}
+
+// Right-hand-side evaluations of one integrator step (dopri5 is first-same-as-last).
+int EvaluationsPerStep(Integrator integrator) { return integrator == Integrator::kRk4 ? 4 : 6; }
+
 // The parts of the loop shared by the sampled and the continuous simulation: measurement,
 // control, saturation and recording. The plant is not here: the sampled loop uses a
 // fixed-size one.
@@ -42,12 +57,20 @@ class Loop {
         limit_(n_),
         quantum_(options.encoder_counts > 0
                      ? 2.0 * std::numbers::pi / static_cast<double>(options.encoder_counts)
-                     : 0.0) {
+                     : 0.0),
+        lower_(n_),
+        upper_(n_) {
     for (int i = 0; i < n_; ++i) {
       limit_[i] = options.saturation ? robot.joints[i].effort_limit
                                      : std::numeric_limits<double>::infinity();
       revolute_.push_back(robot.joints[i].type == models::JointType::kRevolute);
+      lower_[i] = robot.joints[i].position_lower;
+      upper_[i] = robot.joints[i].position_upper;
     }
+    const double periods =
+        options.control_period > 0.0 ? std::floor(task.duration / options.control_period) : 0.0;
+    const double steps = options.max_steps_per_second * task.duration + periods + 100.0;
+    evaluation_budget_ = static_cast<double>(EvaluationsPerStep(options.integrator)) * steps;
     input_.q.resize(n_);
     input_.qd.resize(n_);
     input_.qd_d = Eigen::VectorXd::Zero(n_);
@@ -74,11 +97,60 @@ class Loop {
   void Control() {
     controller_.TorqueInto(input_, tau_cmd_);
     if (!tau_cmd_.allFinite()) {
-      throw std::runtime_error("simulate: controller " + controller_.Name() +
-                               " returned a non-finite torque at t = " +
-                               std::to_string(input_.t));
+      throw Stopped{"diverged: the controller's torque is not finite" + At(input_.t)};
     }
     for (int i = 0; i < n_; ++i) tau_[i] = std::clamp(tau_cmd_[i], -limit_[i], limit_[i]);
+  }
+
+  // Called once per evaluation of the dynamics at state x = (q, q̇): enforces the work bound
+  // and stops a run whose state overflowed.
+  void Evaluate(const double* x, double t) {
+    if (++evaluations_ > evaluation_budget_) {
+      std::ostringstream reason;
+      reason << "step limit: " << steps() << " integrator steps" << At(t)
+             << ", the most a run of " << task_.duration << " s may take "
+             << "(simulation.max_steps_per_second = " << options_.max_steps_per_second << ")";
+      throw Stopped{reason.str()};
+    }
+    for (int i = 0; i < 2 * n_; ++i) {
+      if (!std::isfinite(x[i])) throw Stopped{"diverged: the state is not finite" + At(t)};
+    }
+  }
+
+  long steps() const { return evaluations_ / EvaluationsPerStep(options_.integrator); }
+
+  // Report mode: notes the first time q is outside the limits.
+  void NoteLimits(const double* x, double t) {
+    if (options_.joint_limits != JointLimitMode::kReport || left_limits_) return;
+    for (int i = 0; i < n_; ++i) {
+      if (x[i] < lower_[i] || x[i] > upper_[i]) {
+        left_limits_ = SimulationTrace::LimitExit{t, i, false};
+        return;
+      }
+    }
+  }
+
+  // Stop mode: an inelastic stop, q clamped to the limit and the velocity into it zeroed.
+  // True when x changed.
+  bool ClampToLimits(double* x, double t) {
+    if (options_.joint_limits != JointLimitMode::kStop) return false;
+    bool changed = false;
+    for (int i = 0; i < n_; ++i) {
+      const bool below = x[i] < lower_[i] || (x[i] == lower_[i] && x[n_ + i] < 0.0);
+      const bool above = x[i] > upper_[i] || (x[i] == upper_[i] && x[n_ + i] > 0.0);
+      if (!below && !above) continue;
+      x[i] = below ? lower_[i] : upper_[i];
+      x[n_ + i] = 0.0;
+      changed = true;
+      if (!left_limits_) left_limits_ = SimulationTrace::LimitExit{t, i, true};
+    }
+    return changed;
+  }
+
+  // What the run found beyond the samples: the limit exit and the work done.
+  void Finish(SimulationTrace& trace) const {
+    trace.left_limits = left_limits_;
+    trace.steps = steps();
   }
 
   void Record(SimulationTrace& trace, int j, const double* x) const {
@@ -101,6 +173,16 @@ class Loop {
     trace.effort_limit = limit_;
   }
 
+  // Keeps the first `samples` samples of `trace`, for a run that stopped early.
+  void Truncate(int samples, SimulationTrace& trace) const {
+    trace.t.conservativeResize(samples);
+    trace.q.conservativeResize(n_, samples);
+    trace.qd.conservativeResize(n_, samples);
+    trace.q_d.conservativeResize(n_, samples);
+    trace.tau.conservativeResize(n_, samples);
+    trace.tau_cmd.conservativeResize(n_, samples);
+  }
+
   controllers::ControllerInput& input() { return input_; }
   const controllers::Controller& controller() const { return controller_; }
   const Task& task() const { return task_; }
@@ -115,6 +197,10 @@ class Loop {
   Eigen::VectorXd limit_;
   std::vector<bool> revolute_;
   double quantum_;
+  Eigen::VectorXd lower_, upper_;
+  double evaluation_budget_{0.0};
+  long evaluations_{0};
+  std::optional<SimulationTrace::LimitExit> left_limits_;
   controllers::ControllerInput input_;
   std::vector<double> tau_;
   Eigen::VectorXd tau_cmd_;
@@ -137,7 +223,7 @@ using SampledState =
 // new derivative is the old one plus M(q)⁻¹ Δτ, with M factored at that very state by the last
 // stage (PlantDynamicsN::AddAccelerationChange): six evaluations per period instead of seven.
 template <int N>
-void SimulateSampled(Loop& loop, SimulationTrace& trace) {
+void SimulateSampled(Loop& loop, SimulationTrace& trace, int& recorded) {
   using State = SampledState<N>;
   const int n = loop.n();
   const SimulatorOptions& options = loop.options();
@@ -147,7 +233,6 @@ void SimulateSampled(Loop& loop, SimulationTrace& trace) {
   const int stride = std::max(1, std::min(options.trace_stride, K));
   // Samples k = 0, stride, 2·stride, ... and K.
   loop.Allocate((K + stride - 1) / stride + 1, trace);
-  int recorded = 0;
 
   State x{}, dxdt{};
   if constexpr (N == Eigen::Dynamic) {
@@ -168,7 +253,8 @@ void SimulateSampled(Loop& loop, SimulationTrace& trace) {
   std::vector<double>& tau = loop.tau();
   std::vector<double> tau_previous(n, 0.0), delta_tau(n, 0.0);
   PlantDynamicsN<N> plant(loop.plant_model(), options.coulomb_velocity_scale);
-  const auto rhs = [&](const State& s, State& ds, double /*t*/) {
+  const auto rhs = [&](const State& s, State& ds, double t) {
+    loop.Evaluate(s.data(), t);
     for (int i = 0; i < n; ++i) ds[i] = s[n + i];
     plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
   };
@@ -198,7 +284,11 @@ void SimulateSampled(Loop& loop, SimulationTrace& trace) {
     if (options.integrator == Integrator::kRk4) {
       double t = t_k;
       const double h = T / rk4_substeps;
-      for (int j = 0; j < rk4_substeps; ++j, t += h) rk4.do_step(rhs, x, t, h);
+      for (int j = 0; j < rk4_substeps; ++j, t += h) {
+        rk4.do_step(rhs, x, t, h);
+        loop.ClampToLimits(x.data(), t + h);
+      }
+      loop.NoteLimits(x.data(), t_k + T);
       continue;
     }
     if (!have_derivative) {
@@ -216,30 +306,31 @@ void SimulateSampled(Loop& loop, SimulationTrace& trace) {
       const bool truncated = h < dt;
       if (controlled.try_step(rhs, x, dxdt, t, h) == odeint::success) {
         if (!truncated || h > dt) dt = h;
+        if (loop.ClampToLimits(x.data(), t)) rhs(x, dxdt, t);
       } else {
         dt = h;
         if (dt < 1e-14) {
-          throw std::runtime_error("simulate: the integrator's step fell below 1e-14 s at t = " +
-                                   std::to_string(t) + " (the closed loop may be unstable)");
+          throw Stopped{"diverged: the integrator's step fell below 1e-14 s" + At(t)};
         }
       }
     }
+    loop.NoteLimits(x.data(), t_end);
   }
 }
 
 // Dispatches to the fixed-size sampled loop for n ≤ kMaxFixedPlantDof.
 template <int N = 1>
-void SimulateSampledFixed(Loop& loop, SimulationTrace& trace) {
+void SimulateSampledFixed(Loop& loop, SimulationTrace& trace, int& recorded) {
   if constexpr (N > kMaxFixedPlantDof) {
-    SimulateSampled<Eigen::Dynamic>(loop, trace);
+    SimulateSampled<Eigen::Dynamic>(loop, trace, recorded);
   } else if (loop.n() == N) {
-    SimulateSampled<N>(loop, trace);
+    SimulateSampled<N>(loop, trace, recorded);
   } else {
-    SimulateSampledFixed<N + 1>(loop, trace);
+    SimulateSampledFixed<N + 1>(loop, trace, recorded);
   }
 }
 
-void SimulateContinuous(Loop& loop, SimulationTrace& trace) {
+void SimulateContinuous(Loop& loop, SimulationTrace& trace, int& recorded) {
   const int n = loop.n();
   const SimulatorOptions& options = loop.options();
   const Task& task = loop.task();
@@ -280,6 +371,7 @@ void SimulateContinuous(Loop& loop, SimulationTrace& trace) {
   std::vector<double>& tau = loop.tau();
   PlantDynamics plant(loop.plant_model(), options.coulomb_velocity_scale);
   const auto rhs = [&](const State& s, State& ds, double t) {
+    loop.Evaluate(s.data(), t);
     control(s, t);
     for (int i = 0; i < n; ++i) ds[i] = s[n + i];
     plant.Acceleration(s.data(), s.data() + n, tau.data(), ds.data() + n);
@@ -295,12 +387,26 @@ void SimulateContinuous(Loop& loop, SimulationTrace& trace) {
   const double h_out = options.output_period;
   const int J = Periods(task.duration, h_out);
   loop.Allocate(J + 1, trace);
-  int recorded = 0;
   const auto observer = [&](const State& s, double t) {
     if (recorded > J || std::abs(t - recorded * h_out) > 1e-9 * std::max(1.0, t)) return;
     control(s, recorded * h_out);
     loop.Record(trace, recorded, s.data());
+    loop.NoteLimits(s.data(), recorded * h_out);
     ++recorded;
+  };
+  // From times[first] to times[last] through the times between, sampling by `observer`.
+  const auto integrate = [&](std::size_t first, std::size_t last, std::vector<double>& times) {
+    const auto begin = times.begin() + first, end = times.begin() + last + 1;
+    if (options.integrator == Integrator::kRk4) {
+      odeint::integrate_times(odeint::runge_kutta4<State>(), rhs, x, begin, end,
+                              options.rk4_step, observer);
+    } else {
+      const double dt0 = std::min(1e-4, times[last] - times[first]);
+      odeint::integrate_times(
+          odeint::make_dense_output(options.abs_tolerance, options.rel_tolerance,
+                                    odeint::runge_kutta_dopri5<State>()),
+          rhs, x, begin, end, dt0, observer);
+    }
   };
   for (step = 0; step < task.steps(); ++step) {
     // Integrate each step on its own: q_d jumps at the step boundaries.
@@ -312,15 +418,18 @@ void SimulateContinuous(Loop& loop, SimulationTrace& trace) {
       if (j * h_out > t0 + 1e-12) times.push_back(j * h_out);
     }
     times.push_back(t1);
-    const double dt0 = std::min(1e-4, t1 - t0);
-    if (options.integrator == Integrator::kRk4) {
-      odeint::integrate_times(odeint::runge_kutta4<State>(), rhs, x, times.begin(), times.end(),
-                              options.rk4_step, observer);
+    if (options.joint_limits != JointLimitMode::kStop) {
+      integrate(0, times.size() - 1, times);
     } else {
-      odeint::integrate_times(
-          odeint::make_dense_output(options.abs_tolerance, options.rel_tolerance,
-                                    odeint::runge_kutta_dopri5<State>()),
-          rhs, x, times.begin(), times.end(), dt0, observer);
+      // Hard stops act between samples: the integration restarts from each clamped state.
+      for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+        integrate(i, i + 1, times);
+        if (loop.ClampToLimits(x.data(), times[i + 1]) && recorded > 0 &&
+            std::abs(trace.t[recorded - 1] - times[i + 1]) < 1e-9 * std::max(1.0, times[i + 1])) {
+          control(x, times[i + 1]);
+          loop.Record(trace, recorded - 1, x.data());
+        }
+      }
     }
     // A sample at exactly t1 belongs to the next step (its q_d): record it again there.
     if (step + 1 < task.steps() && recorded > 0 &&
@@ -340,6 +449,12 @@ std::string ToString(Integrator integrator) {
   return integrator == Integrator::kDopri5 ? "dopri5" : "rk4";
 }
 
+std::string ToString(JointLimitMode mode) {
+  return mode == JointLimitMode::kReport ? "report"
+         : mode == JointLimitMode::kStop ? "stop"
+                                         : "ignore";
+}
+
 std::string Validate(const SimulatorOptions& options, int n) {
   if (!(options.abs_tolerance > 0.0) || !std::isfinite(options.abs_tolerance)) {
     return Field("abs_tolerance", options.abs_tolerance, "must be a finite number > 0");
@@ -355,6 +470,17 @@ std::string Validate(const SimulatorOptions& options, int n) {
   }
   if (!(options.output_period > 0.0) || !std::isfinite(options.output_period)) {
     return Field("output_period", options.output_period, "must be a finite period > 0 s");
+  }
+  if (!(options.max_steps_per_second >= 1.0) || !std::isfinite(options.max_steps_per_second)) {
+    return Field("max_steps_per_second", options.max_steps_per_second,
+                 "must be a finite number >= 1");
+  }
+  // rk4's fixed steps must fit the work bound (sampled: one more step a period is allowed).
+  const double rk4_rate = options.max_steps_per_second +
+                          (options.control_period > 0.0 ? 1.0 / options.control_period : 0.0);
+  if (options.integrator == Integrator::kRk4 && 1.0 / options.rk4_step > rk4_rate) {
+    return Field("rk4_step", options.rk4_step,
+                 "must be at least 1 / simulation.max_steps_per_second s (or raise that limit)");
   }
   if (options.velocity.type == VelocityEstimatorType::kBackwardDifference &&
       options.control_period == 0.0) {
@@ -433,6 +559,23 @@ std::string ValidateLength(double duration, const SimulatorOptions& options,
   return out.str();
 }
 
+std::string ValidateResolution(const Task& task, const SimulatorOptions& options,
+                               const std::string& field) {
+  const bool sampled = options.control_period > 0.0;
+  const double spacing = sampled ? options.control_period : options.output_period;
+  for (int k = 0; k < task.steps(); ++k) {
+    const double length = task.StepEnd(k) - task.start_times[k];
+    if (length >= spacing * (1.0 - 1e-9)) continue;
+    std::ostringstream out;
+    out << field << " = " << length << ": a step at least one "
+        << (sampled ? "control period long (simulation.control_period = "
+                    : "trace sample spacing long (simulation.output_period = ")
+        << spacing << " s)";
+    return out.str();
+  }
+  return "";
+}
+
 SimulationTrace Simulate(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Task& task,
                          const SimulatorOptions& options) {
@@ -454,12 +597,25 @@ void SimulateInto(const models::RobotModel<double>& robot,
                                 std::to_string(controller.dof()) + " joints, the robot has " +
                                 std::to_string(n));
   }
+  if (const std::string m = ValidateResolution(task, options, "task"); !m.empty())
+    throw std::invalid_argument(m);
   Loop loop(robot, controller, task, options);
-  if (options.control_period > 0.0) {
-    SimulateSampledFixed(loop, trace);
-  } else {
-    SimulateContinuous(loop, trace);
+  trace.stopped.clear();
+  int recorded = 0;
+  try {
+    if (options.control_period > 0.0) {
+      SimulateSampledFixed(loop, trace, recorded);
+    } else {
+      SimulateContinuous(loop, trace, recorded);
+    }
+  } catch (const Stopped& stop) {
+    trace.stopped = stop.reason;
+  } catch (const odeint::odeint_error& e) {
+    // odeint gives up after hundreds of steps without progress: the step size collapsed.
+    trace.stopped = std::string("diverged: ") + e.what() + At(loop.input().t);
   }
+  if (!trace.stopped.empty()) loop.Truncate(recorded, trace);
+  loop.Finish(trace);
 }
 
 }  // namespace robocert::analysis

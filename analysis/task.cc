@@ -1,5 +1,6 @@
 #include "analysis/task.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -7,11 +8,11 @@
 namespace robocert::analysis {
 
 int Task::StepAt(double t) const {
-  int k = 0;
-  // A tolerance of 1e-12 s so that sample instants k·T computed in floating point land on the
-  // step that starts there.
-  while (k + 1 < steps() && start_times[k + 1] <= t + 1e-12) ++k;
-  return k;
+  // The last step starting at or before t, with a tolerance of 1e-12 s so that sample instants
+  // k·T computed in floating point land on the step that starts there. A binary search: the
+  // simulator asks once a control period, and a schedule may have many set-points.
+  const auto after = std::upper_bound(start_times.begin(), start_times.end(), t + 1e-12);
+  return std::max(0, static_cast<int>(after - start_times.begin()) - 1);
 }
 
 double Task::StepEnd(int k) const { return k + 1 < steps() ? start_times[k + 1] : duration; }

@@ -28,7 +28,18 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   o.output_period = output_period;
   o.viscous_friction = Eigen::VectorXd::Zero(n);
   o.coulomb_friction = Eigen::VectorXd::Zero(n);
+  o.joint_limits = analysis::JointLimitMode::kIgnore;  // the theorems' loop has no limits
   return o;
+}
+
+// A run that stopped early is a counterexample: "diverged" as such, a run stopped by the
+// simulator's work bound as "not converged" (so a longer horizon is tried, as for a slow run).
+std::optional<Counterexample> Stopped(const analysis::SimulationTrace& trace, int step,
+                                      const Eigen::VectorXd& x0) {
+  if (trace.stopped.empty()) return std::nullopt;
+  const bool diverged = trace.stopped.rfind("diverged", 0) == 0;
+  return Counterexample{diverged ? "diverged" : "not converged", step, x0,
+                        std::numeric_limits<double>::infinity(), trace.stopped};
 }
 
 // A point of the unit ball in `dims` dimensions from the scrambled Halton point
@@ -133,6 +144,7 @@ RunOutcome RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
   // The trace every 5 ms (and at least 400 samples): the integral below is exact to O(h⁴).
   const analysis::SimulationTrace trace = analysis::Simulate(
       robot, started, task, IdealLoop(n, std::min(5e-3, horizon / 400.0)));
+  if (auto c = Stopped(trace, step, x0)) return {c};
   // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule with its end
   // correction (Euler–Maclaurin, exact for cubics), h²/12 (f'(a) − f'(b)) with f' = dq̃/dt = −q̇
   // exact on the trace: its error is O(h⁴). On the Meza example the largest rise of V between
@@ -336,6 +348,7 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
     const analysis::SimulationTrace trace = analysis::Simulate(robot, *controller, task, ideal);
     Eigen::VectorXd x0(2 * n);
     x0 << e0, Eigen::VectorXd::Zero(n);
+    if (auto c = Stopped(trace, step, x0)) return {c};
     const int last = trace.samples() - 1;
     const Eigen::VectorXd e_end = q_d - trace.q.col(last);
     if (lyapunov) {

@@ -462,6 +462,111 @@ TEST(Simulator, RefusesATaskLongerThanTheTraceHolds) {
                std::invalid_argument);
 }
 
+// The CICESE arm with its elbow limited to ±1 rad, driven by a lightly damped PD + g to the
+// upper limit itself: the first overshoot passes the limit.
+struct LimitedElbow {
+  models::RobotModel<double> robot = testing::CiceseArm();
+  Eigen::Vector2d q_d{0.5, 1.0};
+  LimitedElbow() {
+    robot.joints[1].position_lower = -1.0;
+    robot.joints[1].position_upper = 1.0;
+  }
+  SimulationTrace Run(JointLimitMode mode, double control_period) const {
+    const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 0.05)}, robot, 2);
+    SimulatorOptions o = Ideal();
+    o.joint_limits = mode;
+    o.control_period = control_period;
+    return Simulate(robot, pd, SetpointTask(q_d, 2.0, Eigen::Vector2d::Zero()), o);
+  }
+};
+
+TEST(Simulator, ReportsTheFirstSampleOutsideTheJointLimits) {
+  const LimitedElbow arm;
+  for (const double period : {0.0, 1e-3}) {
+    const SimulationTrace trace = arm.Run(JointLimitMode::kReport, period);
+    ASSERT_TRUE(trace.left_limits) << period;
+    EXPECT_EQ(trace.left_limits->joint, 1);
+    EXPECT_FALSE(trace.left_limits->stop);
+    EXPECT_TRUE(trace.Failed());
+    EXPECT_TRUE(trace.stopped.empty());
+    // The reported instant is the first sample past the limit (the trace has every period or
+    // every 10 ms).
+    int first = 0;
+    while (first < trace.samples() && trace.q(1, first) <= 1.0) ++first;
+    ASSERT_LT(first, trace.samples());
+    EXPECT_NEAR(trace.left_limits->t, trace.t[first], period > 0 ? 1e-12 : 0.01 + 1e-12);
+    const Task task = SetpointTask(arm.q_d, 2.0, Eigen::Vector2d::Zero());
+    EXPECT_FALSE(ComputeMetrics(trace, task).converged);
+
+    const SimulationTrace ignored = arm.Run(JointLimitMode::kIgnore, period);
+    EXPECT_FALSE(ignored.left_limits);
+    EXPECT_FALSE(ignored.Failed());
+  }
+}
+
+TEST(Simulator, HardStopsKeepTheJointOnItsLimit) {
+  const LimitedElbow arm;
+  for (const double period : {0.0, 1e-3}) {
+    const SimulationTrace trace = arm.Run(JointLimitMode::kStop, period);
+    ASSERT_TRUE(trace.left_limits) << period;
+    EXPECT_TRUE(trace.left_limits->stop);
+    EXPECT_EQ(trace.left_limits->joint, 1);
+    EXPECT_FALSE(trace.Failed());
+    EXPECT_LE(trace.q.row(1).maxCoeff(), 1.0) << period;  // exactly on the stop, never past
+    EXPECT_GE(trace.q.row(1).minCoeff(), -1.0) << period;
+  }
+}
+
+// Gains of 1e30 without saturation: a result (stopped), not an exception. Sampled, the held
+// torque overflows the state within a few periods ("diverged"); in continuous time the step
+// size collapses and the work bound or the divergence check stops the run.
+TEST(Simulator, DivergenceStopsTheRunWithTheReason) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(1e30, 1e30), Eigen::Vector2d(1e30, 1e30)}, robot, 2);
+  for (const double period : {0.0, 1e-3}) {
+    SimulatorOptions o = Ideal();
+    o.control_period = period;
+    const Task task = SetpointTask(kSetpoint, 1.0, Eigen::Vector2d::Zero());
+    const SimulationTrace trace = Simulate(robot, pd, task, o);
+    if (period > 0) EXPECT_THAT(trace.stopped, ::testing::StartsWith("diverged"));
+    EXPECT_FALSE(trace.stopped.empty()) << period;
+    EXPECT_TRUE(trace.Failed());
+    EXPECT_LT(trace.samples(), period > 0 ? 1001 : 101);
+    EXPECT_EQ(trace.q.cols(), trace.samples());
+    EXPECT_LE(trace.steps, static_cast<long>(1e5 * 1.0 + 1000 + 100));
+    EXPECT_FALSE(ComputeMetrics(trace, task).converged);
+  }
+}
+
+// The work bound: max_steps_per_second · duration steps (+ one a period, + 100), then a stop.
+TEST(Simulator, StepLimitStopsARunAndCountsItsSteps) {
+  const auto robot = testing::CiceseArm();
+  const PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  const Task task = SetpointTask(kSetpoint, 2.0, Eigen::Vector2d::Zero());
+  SimulatorOptions o = Ideal();
+  const SimulationTrace free_run = Simulate(robot, pd, task, o);
+  ASSERT_TRUE(free_run.stopped.empty());
+  ASSERT_GT(free_run.steps, 200);
+  o.max_steps_per_second = 50.0;  // 2 s · 50 + 100 = 200 steps, fewer than it needs
+  const SimulationTrace stopped = Simulate(robot, pd, task, o);
+  EXPECT_THAT(stopped.stopped, ::testing::StartsWith("step limit"));
+  EXPECT_THAT(stopped.stopped, ::testing::HasSubstr("simulation.max_steps_per_second"));
+  EXPECT_EQ(stopped.steps, 200);
+  EXPECT_LT(stopped.samples(), free_run.samples());
+}
+
+TEST(Simulator, EveryStepMustSpanAControlPeriod) {
+  SimulatorOptions sampled;
+  sampled.control_period = 1e-3;
+  const Task task = ScheduleTask({kSetpoint, kSetpoint}, 5e-4, Eigen::Vector2d::Zero());
+  EXPECT_THAT(ValidateResolution(task, sampled, "task.hold"),
+              ::testing::HasSubstr("task.hold = 0.0005: a step at least one control period long "
+                                   "(simulation.control_period = 0.001 s)"));
+  EXPECT_EQ(ValidateResolution(ScheduleTask({kSetpoint}, 1e-3, Eigen::Vector2d::Zero()), sampled,
+                               "task.hold"),
+            "");
+}
+
 TEST(Simulator, RejectsBackwardDifferenceInContinuousTime) {
   SimulatorOptions o;
   o.velocity.type = VelocityEstimatorType::kBackwardDifference;
