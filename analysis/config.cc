@@ -49,15 +49,46 @@ models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& 
   return models::LoadRobot(resolved.string());
 }
 
-Eigen::VectorXd Angles(const YamlField& field, int n, double rad_per, const std::string& what) {
-  return ReadVector(field, n, what) * rad_per;
+// "-170 .. 170 deg" for joint i's limits in the config's units.
+std::string LimitText(const models::Joint<double>& joint, const controllers::JointUnits& u,
+                      int i) {
+  std::ostringstream out;
+  out << joint.position_lower / u.si_per(i) << " .. " << joint.position_upper / u.si_per(i) << " "
+      << u.position(i);
+  return out.str();
 }
 
-Task ReadTask(const YamlField& s, int n, double rad_per, const std::string& angle) {
+// Fails on `field` unless SI position q lies within joint i's limits; `written` is the value as
+// the user typed it.
+void CheckWithinLimits(const YamlField& field, const models::RobotModel<double>& robot,
+                       const controllers::JointUnits& u, int i, double q, double written) {
+  const models::Joint<double>& joint = robot.joints[i];
+  if (q >= joint.position_lower && q <= joint.position_upper) return;
+  std::ostringstream found;
+  found << written << " " << u.position(i);
+  field.Fail("a position of joint " + std::to_string(i + 1) + " (" + joint.name +
+                 ") within its limits " + LimitText(joint, u, i),
+             found.str());
+}
+
+// Positions of every joint as written (deg or rad for revolute joints, m for prismatic ones),
+// in SI, each within its joint's limits.
+Eigen::VectorXd Positions(const YamlField& field, const models::RobotModel<double>& robot,
+                          const controllers::JointUnits& u) {
+  const Eigen::VectorXd written =
+      ReadVector(field, u.size(), u.Describe("joint positions in {p}"));
+  const Eigen::VectorXd q = u.ToSi(written);
+  const std::vector<YamlField> elements = field.Elements();
+  for (int i = 0; i < u.size(); ++i) CheckWithinLimits(elements[i], robot, u, i, q[i], written[i]);
+  return q;
+}
+
+Task ReadTask(const YamlField& s, const models::RobotModel<double>& robot,
+              const controllers::JointUnits& u) {
+  const int n = u.size();
   s.ExpectMap({"setpoint", "setpoints", "hold", "duration", "step", "initial_q", "initial_qd"});
-  const std::string positions = "joint positions in " + angle;
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
-  if (auto f = s.Optional("initial_q")) q0 = Angles(*f, n, rad_per, positions);
+  if (auto f = s.Optional("initial_q")) q0 = Positions(*f, robot, u);
   const int forms = s.Has("setpoint") + s.Has("setpoints") + s.Has("step");
   if (forms != 1) {
     s.Fail("exactly one of task.setpoint, task.setpoints or task.step",
@@ -65,12 +96,12 @@ Task ReadTask(const YamlField& s, int n, double rad_per, const std::string& angl
   }
   Task task;
   if (auto f = s.Optional("setpoint")) {
-    const Eigen::VectorXd q_d = Angles(*f, n, rad_per, positions);
+    const Eigen::VectorXd q_d = Positions(*f, robot, u);
     task = SetpointTask(q_d, ReadNonNegative(s.Required("duration"), "a duration in s", true), q0);
     if (s.Has("hold")) s.Required("hold").Fail("no hold with a single setpoint (use duration)", "hold");
   } else if (auto f = s.Optional("setpoints")) {
     std::vector<Eigen::VectorXd> setpoints;
-    for (const YamlField& e : f->Elements(1)) setpoints.push_back(Angles(e, n, rad_per, positions));
+    for (const YamlField& e : f->Elements(1)) setpoints.push_back(Positions(e, robot, u));
     task = ScheduleTask(setpoints, ReadNonNegative(s.Required("hold"), "a hold time in s", true),
                         q0);
     if (s.Has("duration")) {
@@ -82,28 +113,34 @@ Task ReadTask(const YamlField& s, int n, double rad_per, const std::string& angl
     step.ExpectMap({"joint", "amplitude", "base", "hold", "settle"});
     const int joint = static_cast<int>(
         controllers::ReadInteger(step.Required("joint"), 0, n - 1, "a joint index from 0"));
-    const double amplitude = step.Required("amplitude").Number("a step amplitude in " + angle);
+    const YamlField amplitude_field = step.Required("amplitude");
+    const double amplitude =
+        amplitude_field.Number("a step amplitude in " + u.position(joint));
     Eigen::VectorXd base = q0;
-    if (auto b = step.Optional("base")) base = Angles(*b, n, rad_per, positions);
+    if (auto b = step.Optional("base")) base = Positions(*b, robot, u);
+    const double stepped = base[joint] + amplitude * u.si_per(joint);
+    CheckWithinLimits(amplitude_field, robot, u, joint, stepped, stepped / u.si_per(joint));
     const double hold = ReadNonNegative(step.Required("hold"), "a hold time in s", true);
     double settle = 0.0;
     if (auto t = step.Optional("settle")) settle = ReadNonNegative(*t, "a settle time in s", false);
-    task = JointStepTask(base, joint, amplitude * rad_per, hold, settle);
+    task = JointStepTask(base, joint, amplitude * u.si_per(joint), hold, settle);
     if (!s.Has("initial_q")) q0 = base;
     task.q0 = q0;
   }
   task.qd0 = Eigen::VectorXd::Zero(n);
   if (auto f = s.Optional("initial_qd")) {
-    task.qd0 = Angles(*f, n, rad_per, "joint velocities in " + angle + "/s");
+    task.qd0 = u.ToSi(ReadVector(*f, n, u.Describe("joint velocities in {p}/s")));
   }
   return task;
 }
 
-SimulatorOptions ReadSimulation(const YamlField& s, int n, double rad_per,
-                                const std::string& angle) {
+SimulatorOptions ReadSimulation(const YamlField& s, const controllers::JointUnits& u) {
+  const int n = u.size();
+  const double rad_per = controllers::RadiansPer(u.angles());
+  const std::string angle = controllers::ToString(u.angles());
   s.ExpectMap({"integrator", "abs_tolerance", "rel_tolerance", "rk4_step", "control_period",
                "output_period", "saturation", "velocity_estimator", "encoder_counts", "friction",
-               "plant"});
+               "plant", "joint_limits", "max_steps_per_second"});
   SimulatorOptions o;
   if (auto f = s.Optional("integrator")) {
     o.integrator = ReadChoice(*f, {"dopri5", "rk4"}) == "rk4" ? Integrator::kRk4
@@ -123,6 +160,18 @@ SimulatorOptions ReadSimulation(const YamlField& s, int n, double rad_per,
     o.output_period = ReadNonNegative(*f, "a period in s", true);
   }
   if (auto f = s.Optional("saturation")) o.saturation = ReadBool(*f);
+  if (auto f = s.Optional("joint_limits")) {
+    const std::string mode = ReadChoice(*f, {"report", "stop", "ignore"});
+    o.joint_limits = mode == "report" ? JointLimitMode::kReport
+                     : mode == "stop" ? JointLimitMode::kStop
+                                      : JointLimitMode::kIgnore;
+  }
+  if (auto f = s.Optional("max_steps_per_second")) {
+    o.max_steps_per_second = f->Number("a number of steps >= 1");
+    if (!(o.max_steps_per_second >= 1.0)) {
+      f->Fail("a number of steps >= 1", f->Describe());
+    }
+  }
   if (auto f = s.Optional("velocity_estimator")) {
     f->ExpectMap({"type", "a", "b"});
     const std::string type = ReadChoice(
@@ -140,11 +189,11 @@ SimulatorOptions ReadSimulation(const YamlField& s, int n, double rad_per,
   if (auto f = s.Optional("friction")) {
     f->ExpectMap({"viscous", "coulomb", "coulomb_velocity_scale"});
     if (auto v = f->Optional("viscous")) {
-      o.viscous_friction =
-          ReadGains(*v, n, "viscous coefficients in N·m·s/" + angle, false) / rad_per;
+      o.viscous_friction = u.PerPositionToSi(
+          ReadGains(*v, n, u.Describe("viscous coefficients in {e}·s/{p}"), false));
     }
     if (auto c = f->Optional("coulomb")) {
-      o.coulomb_friction = ReadGains(*c, n, "Coulomb torques in N·m", false);
+      o.coulomb_friction = ReadGains(*c, n, u.Describe("Coulomb forces in {e}"), false);
     }
     if (auto v = f->Optional("coulomb_velocity_scale")) {
       o.coulomb_velocity_scale =
@@ -239,11 +288,12 @@ Config ParseConfig(const std::string& text, const std::string& source,
   config.robot_name = robot.String("a robot name or path");
   config.robot = ReadRobot(robot, base_directory);
   const int n = config.robot.dof();
-  config.controller = controllers::ParseControllerSpec(root.Required("controller"), config.units, n);
-  config.task = ReadTask(root.Required("task"), n, rad_per, units);
+  const controllers::JointUnits joint_units(config.units, config.robot);
+  config.controller = controllers::ParseControllerSpec(root.Required("controller"), joint_units);
+  config.task = ReadTask(root.Required("task"), config.robot, joint_units);
   controllers::ThrowIfInvalid(Validate(config.task, n, "task"), source);
   if (auto f = root.Optional("simulation")) {
-    config.simulation = ReadSimulation(*f, n, rad_per, units);
+    config.simulation = ReadSimulation(*f, joint_units);
   }
   // The key that sets the task's length: duration, hold × the set-points, or settle + hold.
   const YamlField task = root.Required("task");
@@ -252,6 +302,7 @@ Config ParseConfig(const std::string& text, const std::string& source,
                                                   : "task.step.hold";
   controllers::ThrowIfInvalid(
       ValidateLength(config.task.duration, config.simulation, length), source);
+  controllers::ThrowIfInvalid(ValidateResolution(config.task, config.simulation, length), source);
   if (auto f = root.Optional("metrics")) config.metrics = ReadMetrics(*f, rad_per, units);
   if (auto f = root.Optional("certify")) config.certify = ReadCertify(*f, rad_per, units);
   return config;

@@ -1,6 +1,5 @@
 #include "controllers/controller_config.h"
 
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -11,19 +10,6 @@ namespace robocert::controllers {
 namespace {
 
 using models::YamlField;
-
-// Names of the unit of an angle and of a gain per angle, for messages.
-struct UnitNames {
-  double rad_per;     // radians per user angle unit
-  std::string angle;  // "deg" or "rad"
-};
-
-UnitNames Names(AngleUnits units) {
-  return {RadiansPer(units), units == AngleUnits::kDeg ? "deg" : "rad"};
-}
-
-// Gains per angle: value per user unit -> per radian.
-Eigen::VectorXd PerAngle(const Eigen::VectorXd& v, const UnitNames& u) { return v / u.rad_per; }
 
 std::optional<models::RobotModel<double>> GravityModel(const ControllerSpec& spec,
                                                        const models::RobotModel<double>& robot) {
@@ -56,47 +42,57 @@ std::vector<std::string> With(std::vector<std::string> keys, const std::vector<s
 }
 const std::vector<std::string> kGravityKeys = {"gravity_compensation", "gravity_model"};
 
-PdParameters ReadPd(const YamlField& s, int n, const UnitNames& u) {
+// A list of gains per position (or per velocity, ...), one per joint, in SI: `unit` is the
+// pattern of JointUnits::Describe, e.g. "{e}·s/{p}".
+Eigen::VectorXd ReadPerPosition(const YamlField& field, const JointUnits& u,
+                                const std::string& unit, bool strictly_positive) {
+  return u.PerPositionToSi(
+      ReadGains(field, u.size(), u.Describe("gains in " + unit), strictly_positive));
+}
+
+PdParameters ReadPd(const YamlField& s, const JointUnits& u) {
   PdParameters p;
-  p.Kp = PerAngle(ReadGains(s.Required("kp"), n, "gains in N·m/" + u.angle, true), u);
-  p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
+  p.Kp = ReadPerPosition(s.Required("kp"), u, "{e}/{p}", true);
+  p.Kv = ReadPerPosition(s.Required("kv"), u, "{e}·s/{p}", true);
   return p;
 }
 
-PidParameters ReadPidTerm(const YamlField& s, int n, const UnitNames& u, bool require_ki) {
+PidParameters ReadPidTerm(const YamlField& s, const JointUnits& u, bool require_ki) {
   PidParameters p;
-  p.Kp = PerAngle(ReadGains(s.Required("kp"), n, "gains in N·m/" + u.angle, true), u);
+  p.Kp = ReadPerPosition(s.Required("kp"), u, "{e}/{p}", true);
   if (auto f = s.Optional("ki"); f || require_ki) {
-    p.Ki = PerAngle(ReadGains(f ? *f : s.Required("ki"), n, "gains in N·m/(" + u.angle + "·s)",
-                              false),
-                    u);
+    p.Ki = ReadPerPosition(f ? *f : s.Required("ki"), u, "{e}/({p}·s)", false);
   } else {
-    p.Ki = Eigen::VectorXd::Zero(n);
+    p.Ki = Eigen::VectorXd::Zero(u.size());
   }
-  p.Kd = PerAngle(ReadGains(s.Required("kd"), n, "gains in N·m·s/" + u.angle, false), u);
+  p.Kd = ReadPerPosition(s.Required("kd"), u, "{e}·s/{p}", false);
   return p;
 }
 
-ReyesParameters ReadReyes(const YamlField& s, int n, const UnitNames& u, ReyesShape shape) {
+// Efforts, one per joint: N·m on a revolute joint, N on a prismatic one.
+Eigen::VectorXd ReadEfforts(const YamlField& field, const JointUnits& u, const std::string& what) {
+  return ReadGains(field, u.size(), u.Describe(what + " in {e}"), true);
+}
+
+ReyesParameters ReadReyes(const YamlField& s, const JointUnits& u, ReyesShape shape) {
   ReyesParameters p;
   p.shape = shape;
-  p.Kp = ReadGains(s.Required("kp"), n, "gains in N·m", true);
-  p.Kv = ReadGains(s.Required("kv"), n, "gains in N·m", true);
-  p.lambda = PerAngle(ReadGains(s.Required("lambda"), n, "scalings in 1/" + u.angle, true), u);
+  p.Kp = ReadEfforts(s.Required("kp"), u, "gains");
+  p.Kv = ReadEfforts(s.Required("kv"), u, "gains");
+  p.lambda = ReadPerPosition(s.Required("lambda"), u, "1/{p}", true);
   p.lambda_v = p.lambda;
-  if (auto f = s.Optional("lambda_v")) {
-    p.lambda_v = PerAngle(ReadGains(*f, n, "scalings in s/" + u.angle, true), u);
-  }
+  if (auto f = s.Optional("lambda_v")) p.lambda_v = ReadPerPosition(*f, u, "s/{p}", true);
   return p;
 }
 
-FuzzyTunerParameters ReadTuner(const YamlField& field, const UnitNames& u, bool angle_input,
+// One joint's tuner: breakpoints in `position` units (si_per to SI), outputs in `gain_unit`.
+FuzzyTunerParameters ReadTuner(const YamlField& field, double si_per, const std::string& position,
                                const std::string& gain_unit) {
   field.ExpectMap({"breakpoints", "outputs"});
   const YamlField p_field = field.Required("breakpoints");
   const YamlField k_field = field.Required("outputs");
   const Eigen::VectorXd p = ReadVector(p_field, 4, "breakpoints p1 <= p2 <= p3 <= p4 in " +
-                                                       (angle_input ? u.angle : std::string("")));
+                                                       position);
   const Eigen::VectorXd k = ReadVector(k_field, 3, "outputs k1 <= k2 <= k3 in " + gain_unit);
   FuzzyTunerParameters user;
   for (int i = 0; i < 4; ++i) user.p[i] = p[i];
@@ -104,12 +100,13 @@ FuzzyTunerParameters ReadTuner(const YamlField& field, const UnitNames& u, bool 
   // Check the order in the user's units, so the message shows the numbers as written.
   ThrowIfInvalid(Validate(user, field.path()), field.source());
   FuzzyTunerParameters si = user;
-  for (double& v : si.p) v *= u.rad_per;
-  for (double& v : si.k) v /= u.rad_per;
+  for (double& v : si.p) v *= si_per;
+  for (double& v : si.k) v /= si_per;
   return si;
 }
 
-FuzzyPidParameters ReadFuzzyPid(const YamlField& s, int n, const UnitNames& u) {
+FuzzyPidParameters ReadFuzzyPid(const YamlField& s, const JointUnits& u) {
+  const int n = u.size();
   FuzzyPidParameters p;
   p.alpha = ReadNonNegative(s.Required("alpha"), "alpha in 1/s", true);
   const YamlField joints = s.Required("joints");
@@ -119,22 +116,21 @@ FuzzyPidParameters ReadFuzzyPid(const YamlField& s, int n, const UnitNames& u) {
                     ")",
                 joints.Describe());
   }
-  for (const YamlField& joint : elements) {
+  for (int i = 0; i < n; ++i) {
+    const YamlField& joint = elements[i];
     joint.ExpectMap({"kp", "kv", "ki"});
+    const double si_per = u.si_per(i);
+    const std::string p_unit = u.position(i), e_unit = u.effort(i);
     FuzzyPidJoint j;
-    j.kp = ReadTuner(joint.Required("kp"), u, true, "N·m/" + u.angle);
-    j.kv = ReadTuner(joint.Required("kv"), u, true, "N·m·s/" + u.angle);
-    j.ki = ReadTuner(joint.Required("ki"), u, true, "N·m/(" + u.angle + "·s)");
+    j.kp = ReadTuner(joint.Required("kp"), si_per, p_unit, e_unit + "/" + p_unit);
+    j.kv = ReadTuner(joint.Required("kv"), si_per, p_unit, e_unit + "·s/" + p_unit);
+    j.ki = ReadTuner(joint.Required("ki"), si_per, p_unit, e_unit + "/(" + p_unit + "·s)");
     p.joints.push_back(j);
   }
   return p;
 }
 
 }  // namespace
-
-double RadiansPer(AngleUnits units) {
-  return units == AngleUnits::kDeg ? std::numbers::pi / 180.0 : 1.0;
-}
 
 std::vector<std::string> ControllerTypes() {
   return {"pd",         "pd-gravity", "pid",
@@ -143,23 +139,22 @@ std::vector<std::string> ControllerTypes() {
           "fuzzy-pid", "summed-pid"};
 }
 
-ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) {
-  const UnitNames u = Names(units);
+ControllerSpec ParseControllerSpec(const YamlField& s, const JointUnits& u) {
   if (!s.Has("type")) s.Required("type");
   const std::string type = ReadChoice(s.Required("type"), ControllerTypes());
   ControllerSpec spec;
   spec.type = type;
   if (type == "pd") {
     s.ExpectMap({"type", "kp", "kv"});
-    spec.parameters = ReadPd(s, n, u);
+    spec.parameters = ReadPd(s, u);
   } else if (type == "pd-gravity") {
     s.ExpectMap(With({"type", "kp", "kv"}, kGravityKeys));
     ReadGravityKeys(s, true, &spec);
-    spec.parameters = ReadPd(s, n, u);
+    spec.parameters = ReadPd(s, u);
   } else if (type == "pid") {
     s.ExpectMap(With({"type", "kp", "ki", "kd", "form"}, kGravityKeys));
     ReadGravityKeys(s, false, &spec);
-    PidParameters p = ReadPidTerm(s, n, u, true);
+    PidParameters p = ReadPidTerm(s, u, true);
     if (auto f = s.Optional("form")) {
       p.form = ReadChoice(*f, {"velocity-damping", "error-derivative"}) == "error-derivative"
                    ? PidForm::kErrorDerivative
@@ -172,15 +167,15 @@ ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) 
     const ReyesShape shape = type == "reyes-tanh"   ? ReyesShape::kTanh
                              : type == "reyes-sinh" ? ReyesShape::kSinh
                                                     : ReyesShape::kAtan;
-    spec.parameters = ReadReyes(s, n, u, shape);
+    spec.parameters = ReadReyes(s, u, shape);
   } else if (type == "reyes-switching") {
     s.ExpectMap(With({"type", "kp", "kv", "lambda", "sigma"}, kGravityKeys));
     ReadGravityKeys(s, true, &spec);
     ReyesSwitchingParameters p;
-    p.Kp = ReadGains(s.Required("kp"), n, "gains in N·m", true);
-    p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
-    p.lambda = PerAngle(ReadGains(s.Required("lambda"), n, "scalings in 1/" + u.angle, true), u);
-    p.sigma = ReadGains(s.Required("sigma"), n, "switching levels in N·m", true);
+    p.Kp = ReadEfforts(s.Required("kp"), u, "gains");
+    p.Kv = ReadPerPosition(s.Required("kv"), u, "{e}·s/{p}", true);
+    p.lambda = ReadPerPosition(s.Required("lambda"), u, "1/{p}", true);
+    p.sigma = ReadEfforts(s.Required("sigma"), u, "switching levels");
     spec.parameters = p;
   } else if (type == "reyes-switching-task") {
     s.ExpectMap(With({"type", "kp", "lambda", "sigma", "kv", "target"}, kGravityKeys));
@@ -189,7 +184,7 @@ ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) 
     p.Kp = ReadGains(s.Required("kp"), 3, "task-space gains in N (x, y, z)", true);
     p.lambda = ReadGains(s.Required("lambda"), 3, "task-space scalings in 1/m (x, y, z)", true);
     p.sigma = ReadGains(s.Required("sigma"), 3, "switching levels in N (x, y, z)", true);
-    p.Kv = PerAngle(ReadGains(s.Required("kv"), n, "gains in N·m·s/" + u.angle, true), u);
+    p.Kv = ReadPerPosition(s.Required("kv"), u, "{e}·s/{p}", true);
     if (auto f = s.Optional("target")) p.target = f->Vector3("a tool-point target in m");
     spec.parameters = p;
   } else if (type == "jacobian-transpose") {
@@ -204,14 +199,13 @@ ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) 
     }
     p.Kp = ReadGains(s.Required("kp"), 3, "task-space gains in N (x, y, z)", true);
     p.lambda = ReadGains(s.Required("lambda"), 3, "task-space scalings in 1/m (x, y, z)", true);
-    p.Kv = ReadGains(s.Required("kv"), n, "gains in N·m", true);
-    p.lambda_v = PerAngle(ReadGains(s.Required("lambda_v"), n, "scalings in s/" + u.angle, true),
-                          u);
+    p.Kv = ReadEfforts(s.Required("kv"), u, "gains");
+    p.lambda_v = ReadPerPosition(s.Required("lambda_v"), u, "s/{p}", true);
     if (auto f = s.Optional("target")) p.target = f->Vector3("a tool-point target in m");
     spec.parameters = p;
   } else if (type == "fuzzy-pid") {
     s.ExpectMap({"type", "alpha", "joints"});
-    spec.parameters = ReadFuzzyPid(s, n, u);
+    spec.parameters = ReadFuzzyPid(s, u);
   } else {  // summed-pid
     s.ExpectMap(With({"type", "terms", "gravity_sign"}, kGravityKeys));
     ReadGravityKeys(s, true, &spec);
@@ -219,7 +213,7 @@ ControllerSpec ParseControllerSpec(const YamlField& s, AngleUnits units, int n) 
     for (const YamlField& term : s.Required("terms").Elements(1)) {
       term.ExpectMap({"name", "kp", "ki", "kd"});
       if (auto f = term.Optional("name")) f->String("a name such as PD0");
-      PidParameters t = ReadPidTerm(term, n, u, false);
+      PidParameters t = ReadPidTerm(term, u, false);
       t.form = PidForm::kErrorDerivative;
       p.terms.push_back(t);
     }

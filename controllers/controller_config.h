@@ -11,6 +11,7 @@
 #include "controllers/controller.h"
 #include "controllers/fuzzy_pid.h"
 #include "controllers/jacobian_transpose.h"
+#include "controllers/joint_units.h"
 #include "controllers/model_estimate.h"
 #include "controllers/pd_gravity.h"
 #include "controllers/pid.h"
@@ -24,13 +25,6 @@ class YamlField;
 }
 
 namespace robocert::controllers {
-
-/// The angle unit a config is written in (its `units:` key). Gains "per angle" are converted
-/// with the inverse factor: 17.45 N·m/deg = 17.45 · 180/π N·m/rad ≈ 1000 N·m/rad.
-enum class AngleUnits { kRad, kDeg };
-
-/// Radians per unit: 1 or π/180.
-double RadiansPer(AngleUnits units);
 
 /// The parameters of one controller type.
 using ControllerParameters =
@@ -52,11 +46,12 @@ struct ControllerSpec {
 /// The controller type names accepted in `controller.type`.
 std::vector<std::string> ControllerTypes();
 
-/// Parses the `controller:` mapping for a robot with n joints. Angles and gains are converted
-/// from `units` to SI here, once. @throws InputError naming the file, the key path (e.g.
-/// "controller.joints[0].kp.breakpoints") and what was expected: an unknown type or key, a list
-/// with the wrong number of joints, negative gains, unsorted breakpoints, ...
-ControllerSpec ParseControllerSpec(const models::YamlField& section, AngleUnits units, int n);
+/// Parses the `controller:` mapping for a robot whose joints are written in `units`. Positions
+/// and gains are converted to SI here, once, per joint type (a prismatic joint's in m and N).
+/// @throws InputError naming the file, the key path (e.g. "controller.joints[0].kp.breakpoints")
+/// and what was expected: an unknown type or key, a list with the wrong number of joints, negative
+/// gains, unsorted breakpoints, ...
+ControllerSpec ParseControllerSpec(const models::YamlField& section, const JointUnits& units);
 
 /// The controller a spec describes, for `robot` (the nominal model; ĝ uses
 /// ChangedModel(robot, spec.gravity_model)). @throws std::invalid_argument when the spec was

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <variant>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "models/input_error.h"
+#include "models/text_file.h"
 
 namespace robocert::analysis {
 namespace {
@@ -191,6 +193,53 @@ std::pair<int, std::string> RunCli(const std::string& text, const std::string& e
   std::stringstream message;
   message << in.rdbuf();
   return {WEXITSTATUS(status), message.str()};
+}
+
+// `units: deg` names angles only: the prismatic lift's set-point, gains and friction are in m,
+// N/m, N·s/m and N, the revolute arm's in deg, N·m/deg, N·m·s/deg and N·m.
+TEST(Config, PrismaticJointQuantitiesAreInMetresUnderDegrees) {
+  const std::string path =
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits/lift-setpoint.yaml";
+  const Config config = LoadConfig(path);
+  const double per_deg = 180.0 / std::numbers::pi;
+  EXPECT_DOUBLE_EQ(config.task.setpoints[0][0], 0.1);                     // m
+  EXPECT_DOUBLE_EQ(config.task.setpoints[0][1], 30.0 / per_deg);          // rad
+  const auto& pd = std::get<controllers::PdParameters>(config.controller.parameters);
+  EXPECT_DOUBLE_EQ(pd.Kp[0], 1000.0);                                     // N/m
+  EXPECT_DOUBLE_EQ(pd.Kp[1], 0.5 * per_deg);                              // N·m/rad
+  EXPECT_DOUBLE_EQ(pd.Kv[0], 200.0);                                      // N·s/m
+  EXPECT_DOUBLE_EQ(pd.Kv[1], 0.05 * per_deg);                             // N·m·s/rad
+
+  const std::string text = models::ReadTextFile(path, "a config");
+  const std::string base = std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits";
+  const Config friction = ParseConfig(
+      text + "simulation: {friction: {viscous: [3, 0.1]}}\n", "lift.yaml", base);
+  EXPECT_DOUBLE_EQ(friction.simulation.viscous_friction[0], 3.0);         // N·s/m
+  EXPECT_DOUBLE_EQ(friction.simulation.viscous_friction[1], 0.1 * per_deg);
+  try {
+    ParseConfig(Replace(text, "kp: [1000, 0.5]", "kp: [-1000, 0.5]"), "lift.yaml", base);
+    ADD_FAILURE() << "a negative gain parsed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("controller.kp[0]: expected a positive gain in N·m/deg (N/m "
+                                    "for prismatic joints)"));
+  }
+  // A step's amplitude is in the stepped joint's unit: 0.2 m up from 0.1 m.
+  const Config step = ParseConfig(
+      Replace(text, "setpoint: [0.1, 30]\n  duration: 3.0",
+              "step: {joint: 0, amplitude: 0.2, base: [0.1, 30], hold: 1}"),
+      "lift.yaml", base);
+  EXPECT_DOUBLE_EQ(step.task.setpoints.back()[0], 0.1 + 0.2);
+  EXPECT_DOUBLE_EQ(step.task.setpoints.back()[1], 30.0 / per_deg);
+  // ... and the stepped position must stay within the limits (0 .. 0.5 m).
+  try {
+    ParseConfig(Replace(text, "setpoint: [0.1, 30]\n  duration: 3.0",
+                        "step: {joint: 0, amplitude: 0.45, base: [0.1, 30], hold: 1}"),
+                "lift.yaml", base);
+    ADD_FAILURE() << "a step past the limit parsed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("task.step.amplitude"));
+    EXPECT_THAT(e.what(), HasSubstr("within its limits 0 .. 0.5 m"));
+  }
 }
 
 TEST(SimulateCommand, ExitsTwoNamingTheKeyOnABadConfig) {

@@ -60,7 +60,7 @@ const std::map<std::string, std::string>& SectionPerType() {
 
 ControllerSpec Parse(const std::string& section) {
   const models::YamlField root = models::YamlField::Parse("controller: " + section, "test.yaml");
-  return ParseControllerSpec(root.Required("controller"), AngleUnits::kDeg, 2);
+  return ParseControllerSpec(root.Required("controller"), JointUnits(AngleUnits::kDeg, 2));
 }
 
 // The InputError message of parsing `section`, or "" when it parses.
