@@ -1,6 +1,7 @@
 /// `robocert simulate CONFIG [--csv FILE] [--json]`: runs a config's task in closed loop and
 /// reports the step-response metrics (docs/config.md). Exit 0 when every joint converged on
-/// every step, 1 when not, 2 on bad input.
+/// every step, 1 when not (also when the run diverged, hit the step limit or left the joint
+/// limits), 2 on bad input.
 
 #include <fstream>
 #include <iomanip>
@@ -58,25 +59,54 @@ std::string Format(const std::optional<double>& x, int precision = 4) {
   return out.str();
 }
 
-void PrintTable(const analysis::Config& config, const analysis::SimulationMetrics& metrics,
-                std::ostream& out) {
+// Joint j's position (or error) in the config's units: deg or rad when revolute, m when prismatic.
+double AsWritten(const controllers::JointUnits& u, int j, double si) { return si / u.si_per(j); }
+
+void PrintTable(const analysis::Config& config, const analysis::SimulationTrace& trace,
+                const analysis::SimulationMetrics& metrics, std::ostream& out) {
+  const controllers::JointUnits u(config.units, config.robot);
+  const std::string angle = controllers::ToString(config.units);
   out << "robot " << config.robot.name << ", controller " << config.controller.type << ", "
       << config.task.steps() << " step(s), " << config.task.duration << " s\n";
-  out << "(angles in rad, times in s, torques in N·m)\n";
+  out << "(steps and joints from 1; positions in " << angle
+      << (u.has_prismatic() ? " (revolute joints) and m (prismatic joints)" : "")
+      << ", times in s, efforts in N·m" << (u.has_prismatic() ? " or N" : "") << ")\n";
   out << std::left << std::setw(5) << "step" << std::setw(6) << "joint" << std::setw(11) << "rise"
       << std::setw(11) << "settling" << std::setw(11) << "overshoot%" << std::setw(12)
       << "e_final" << std::setw(11) << "L2" << std::setw(11) << "max|tau|" << std::setw(10)
       << "t_sat" << "converged\n";
   for (const analysis::StepMetrics& s : metrics.steps) {
-    out << std::left << std::setw(5) << s.step << std::setw(6) << s.joint << std::setw(11)
+    const int j = s.joint;
+    out << std::left << std::setw(5) << s.step + 1 << std::setw(6) << j + 1 << std::setw(11)
         << Format(s.rise_time) << std::setw(11) << Format(s.settling_time) << std::setw(11)
-        << Format(s.overshoot) << std::setw(12) << Format(s.steady_state_error, 3)
-        << std::setw(11) << Format(s.l2) << std::setw(11) << Format(s.max_abs_torque)
+        << Format(s.overshoot) << std::setw(12)
+        << Format(AsWritten(u, j, s.steady_state_error), 3) << std::setw(11)
+        << Format(AsWritten(u, j, s.l2)) << std::setw(11) << Format(s.max_abs_torque)
         << std::setw(10) << Format(s.time_in_saturation) << (s.converged ? "yes" : "no") << "\n";
   }
-  out << "L2 over the run: " << metrics.l2_norm << " rad (per joint:";
-  for (Eigen::Index i = 0; i < metrics.l2.size(); ++i) out << " " << metrics.l2[i];
-  out << ")\n" << (metrics.converged ? "converged" : "NOT converged") << "\n";
+  if (!metrics.steps.empty()) {
+    out << "L2 over the run per joint:";
+    for (Eigen::Index i = 0; i < metrics.l2.size(); ++i) {
+      out << " " << AsWritten(u, static_cast<int>(i), metrics.l2[i]) << " "
+          << u.position(static_cast<int>(i));
+    }
+    out << "\n";
+  }
+  if (trace.left_limits) {
+    const analysis::SimulationTrace::LimitExit& exit = *trace.left_limits;
+    out << (exit.stop ? "reached a hard stop: joint " : "left the joint limits: joint ")
+        << exit.joint + 1 << " (" << config.robot.joints[exit.joint].name << ") at t = " << exit.t
+        << " s\n";
+  }
+  if (!trace.stopped.empty()) out << "stopped: " << trace.stopped << "\n";
+  out << (metrics.converged && !trace.Failed() ? "converged" : "NOT converged") << "\n";
+}
+
+nlohmann::json LimitExitJson(const analysis::SimulationTrace& trace) {
+  if (!trace.left_limits) return nullptr;
+  return {{"t", trace.left_limits->t},
+          {"joint", trace.left_limits->joint},
+          {"hard_stop", trace.left_limits->stop}};
 }
 
 }  // namespace
@@ -100,6 +130,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
         analysis::Simulate(config.robot, *controller, config.task, config.simulation);
     const analysis::SimulationMetrics metrics =
         analysis::ComputeMetrics(trace, config.task, config.metrics);
+    const bool converged = metrics.converged && !trace.Failed();
     if (!options->csv.empty()) {
       std::ofstream csv(options->csv);
       if (!csv) throw InputError("--csv", "", "a writable file", options->csv);
@@ -112,20 +143,24 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
       record.update(nlohmann::json{
           {"robot", config.robot.name},
           {"controller", controller->Name()},
-          {"units", "SI: rad, s, N·m"},
+          {"units", "SI: rad or m, s, N·m or N; joints and steps from 0"},
           {"control_period", config.simulation.control_period},
           {"integrator", analysis::ToString(config.simulation.integrator)},
           {"samples", trace.samples()},
-          {"converged", metrics.converged},
+          {"integrator_steps", trace.steps},
+          {"stopped", trace.stopped.empty() ? nlohmann::json(nullptr) : nlohmann::json(trace.stopped)},
+          {"joint_limits", analysis::ToString(config.simulation.joint_limits)},
+          {"left_limits", LimitExitJson(trace)},
+          {"converged", converged},
           {"l2_norm", metrics.l2_norm},
           {"l2", List(metrics.l2)},
           {"max_abs_torque", List(metrics.max_abs_torque)},
           {"metrics", steps}});
       std::cout << record.dump(2) << "\n";
     } else {
-      PrintTable(config, metrics, std::cout);
+      PrintTable(config, trace, metrics, std::cout);
     }
-    *exit_code = metrics.converged ? kOk : kRejected;
+    *exit_code = converged ? kOk : kRejected;
   });
 }
 
