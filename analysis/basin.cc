@@ -1,5 +1,6 @@
 #include "analysis/basin.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,6 +10,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+
+#include "analysis/plant_dynamics.h"
 #include "analysis/started_controller.h"
 #include "analysis/task.h"
 
@@ -29,7 +34,81 @@ SimulatorOptions EndStateOnly(SimulatorOptions simulation) {
   return simulation;
 }
 
+// True when q lies within every joint's position limits.
+bool WithinLimits(const models::RobotModel<double>& robot, const Eigen::VectorXd& q) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    if (q[i] < robot.joints[i].position_lower || q[i] > robot.joints[i].position_upper) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The closed loop's vector field at x = (q, q̇, z), continuous time, exact velocities.
+Eigen::VectorXd ClosedLoop(PlantDynamics& plant, const controllers::Controller& controller,
+                           const Eigen::VectorXd& q_d, const Eigen::VectorXd& x) {
+  const int n = plant.dof(), m = controller.state_size();
+  controllers::ControllerInput input;
+  input.q = x.head(n);
+  input.qd = x.segment(n, n);
+  input.q_d = q_d;
+  input.qd_d = Eigen::VectorXd::Zero(n);
+  input.z = x.tail(m);
+  Eigen::VectorXd tau(n), f(2 * n + m), z_dot(m);
+  controller.TorqueInto(input, tau);
+  f.head(n) = input.qd;
+  plant.Acceleration(input.q.data(), input.qd.data(), tau.data(), f.data() + n);
+  if (m > 0) {
+    controller.StateDerivativeInto(input, z_dot);
+    f.tail(m) = z_dot;
+  }
+  return f;
+}
+
 }  // namespace
+
+double DefaultHorizon(const models::RobotModel<double>& robot,
+                      const controllers::Controller& controller, const Eigen::VectorXd& q_d,
+                      const SimulatorOptions& simulation) {
+  const int n = robot.dof(), m = controller.state_size();
+  SimulatorOptions smooth = simulation;
+  smooth.coulomb_friction = Eigen::VectorXd::Zero(n);
+  PlantDynamics plant(PlantModel(robot, smooth));
+  Eigen::VectorXd x(2 * n + m);
+  x << q_d, Eigen::VectorXd::Zero(n), controller.InitialState();
+  // ∂f/∂x_k by central differences, a step of 1e-6 relative to the coordinate (at least 1).
+  const auto column = [&](int k) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[k]));
+    Eigen::VectorXd up = x, down = x;
+    up[k] += h;
+    down[k] -= h;
+    return Eigen::VectorXd((ClosedLoop(plant, controller, q_d, up) -
+                            ClosedLoop(plant, controller, q_d, down)) /
+                           (2.0 * h));
+  };
+  Eigen::MatrixXd A(2 * n + m, 2 * n + m);
+  try {
+    // The equilibrium's controller state (a PID's integral holds gravity): one Gauss–Newton
+    // step on q̈(z) = 0, exact for a law affine in z.
+    if (m > 0) {
+      Eigen::MatrixXd J(n, m);
+      for (int k = 0; k < m; ++k) J.col(k) = column(2 * n + k).segment(n, n);
+      const Eigen::VectorXd qdd = ClosedLoop(plant, controller, q_d, x).segment(n, n);
+      x.tail(m) -= J.completeOrthogonalDecomposition().solve(qdd);
+    }
+    for (int k = 0; k < x.size(); ++k) A.col(k) = column(k);
+  } catch (const std::exception&) {
+    return kFallbackHorizon;
+  }
+  if (!A.allFinite()) return kFallbackHorizon;
+  const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  double slowest = std::numeric_limits<double>::infinity();  // the smallest decay rate −Re λ
+  for (Eigen::Index k = 0; k < eigenvalues.size(); ++k) {
+    slowest = std::min(slowest, -eigenvalues[k].real());
+  }
+  if (!(slowest > 1e-9) || !std::isfinite(slowest)) return kFallbackHorizon;
+  return std::clamp(kHorizonTimeConstants / slowest, kMinHorizon, kMaxHorizon);
+}
 
 std::string Validate(const BasinOptions& o, int n) {
   if (o.joint_i < 0 || o.joint_i >= n || o.joint_j < 0 || o.joint_j >= n) {
@@ -45,8 +124,8 @@ std::string Validate(const BasinOptions& o, int n) {
   if (!(o.range > 0.0) || !std::isfinite(o.range)) {
     return Field("--range-deg", o.range * 180.0 / std::numbers::pi, "must be a finite angle > 0");
   }
-  if (!(o.horizon > 0.0) || !std::isfinite(o.horizon)) {
-    return Field("--horizon", o.horizon, "must be a finite time > 0 s");
+  if (!(o.horizon >= 0.0) || !std::isfinite(o.horizon)) {
+    return Field("--horizon", o.horizon, "must be a finite time > 0 s (0: from the slowest mode)");
   }
   if (!(o.position_tolerance > 0.0) || !std::isfinite(o.position_tolerance)) {
     return Field("--tolerance-deg", o.position_tolerance * 180.0 / std::numbers::pi,
@@ -61,7 +140,8 @@ std::string Validate(const BasinOptions& o, int n) {
 
 std::string ValidateLength(const BasinOptions& options, const SimulatorOptions& simulation,
                            const std::string& field) {
-  return ValidateLength(options.horizon, EndStateOnly(simulation), field);
+  const double horizon = options.horizon > 0.0 ? options.horizon : kMaxHorizon;
+  return ValidateLength(horizon, EndStateOnly(simulation), field);
 }
 
 BasinResult ComputeBasin(const models::RobotModel<double>& robot,
@@ -86,6 +166,10 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
 
   BasinResult result;
   result.options = options;
+  if (!(options.horizon > 0.0)) {
+    result.options.horizon = DefaultHorizon(robot, controller, q_d, simulation);
+  }
+  const double horizon = result.options.horizon;
   result.setpoint = q_d;
   const int grid = options.grid;
   result.cell = 2.0 * options.range / (grid - 1);
@@ -93,6 +177,7 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
   const int points = grid * grid;
   result.converged.assign(points, 0);
   result.failed.assign(points, 0);
+  result.outside.assign(points, 0);
   const double inf = std::numeric_limits<double>::infinity();
   result.final_error.assign(points, inf);
   result.final_velocity.assign(points, inf);
@@ -103,7 +188,11 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
     Eigen::VectorXd q0 = q_d;
     q0[options.joint_i] -= result.axis[a];  // q̃ = q_d − q
     q0[options.joint_j] -= result.axis[b];
-    const Task task = SetpointTask(q_d, options.horizon, q0);
+    if (!WithinLimits(robot, q0)) {
+      result.outside[index] = 1;
+      return;
+    }
+    const Task task = SetpointTask(q_d, horizon, q0);
     try {
       const SimulationTrace trace =
           options.controller_state
@@ -111,6 +200,10 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
                          task, end_state_only)
               : Simulate(robot, controller, task, end_state_only);
       const int last = trace.samples() - 1;
+      if (trace.Failed() || last < 0) {
+        result.failed[index] = 1;
+        return;
+      }
       const double e = (q_d - trace.q.col(last)).cwiseAbs().maxCoeff();
       const double v = trace.qd.col(last).cwiseAbs().maxCoeff();
       if (std::isfinite(e) && std::isfinite(v)) {
@@ -138,6 +231,7 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
   });
 
   for (char c : result.converged) result.converged_count += c;
+  for (char c : result.outside) result.outside_count += c;
   result.region = CellUnionPolygons(result.converged, grid, -options.range, result.cell);
   result.converged_area = result.converged_count * result.cell * result.cell;
   result.grid_area = static_cast<double>(points) * result.cell * result.cell;

@@ -22,14 +22,18 @@ namespace robocert::analysis {
 
 /// Where and how long to look. A grid point converged when, at t = horizon,
 ///   max_k |q̃_k| ≤ position_tolerance  and  max_k |q̇_k| ≤ velocity_tolerance,
-/// and the simulation finished (an integrator failure or a non-finite torque is "not converged").
-/// q̃ is not taken modulo 2π: a revolute joint that settles a turn away did not converge.
+/// and the simulation finished; it is "still moving" when it finished within the limits but
+/// outside those bands, and "diverged or left the limits" when the run stopped early (a
+/// non-finite state, the step limit) or, with simulation.joint_limits: report, left the joint
+/// limits. q̃ is not taken modulo 2π: a revolute joint that settles a turn away did not
+/// converge. Grid points whose start lies outside the joint limits are not simulated.
 struct BasinOptions {
   int joint_i{0};                      ///< first slice joint, 0-based
   int joint_j{1};                      ///< second slice joint, 0-based, ≠ joint_i
   int grid{101};                       ///< points per axis, ≥ 3 (odd: q̃ = 0 is on the grid)
   double range{std::numbers::pi};      ///< R > 0: q̃_i, q̃_j ∈ [−R, R] [rad]
-  double horizon{4.0};                 ///< simulated time of each trajectory [s]
+  /// Simulated time of each trajectory [s]; 0: DefaultHorizon, from the loop's slowest mode.
+  double horizon{0.0};
   /// Final-error band [rad] (2°). Integral action converges slowly (the Meza gains leave 1.1°
   /// after 4 s from q̃ = 0 and need 10–20 s for 0.57°): tighter bands need longer horizons.
   double position_tolerance{2.0 * std::numbers::pi / 180.0};
@@ -45,6 +49,20 @@ struct BasinOptions {
 /// names (--slice, --grid, --range-deg, --horizon, --threads, ...).
 std::string Validate(const BasinOptions& options, int n);
 
+/// The horizon the basin uses when none is given: kHorizonTimeConstants time constants of the
+/// slowest mode of the closed loop linearised at (q_d, q̇ = 0) with the controller's initial
+/// state (for a PID the integral enters linearly, so its value does not matter), Coulomb
+/// friction left out (not differentiable at q̇ = 0), clamped to [kMinHorizon, kMaxHorizon];
+/// kFallbackHorizon when the linearisation has no decaying slowest mode (a marginal or unstable
+/// mode, or a law that is not differentiable there).
+inline constexpr double kHorizonTimeConstants = 8.0;
+inline constexpr double kMinHorizon = 2.0;
+inline constexpr double kMaxHorizon = 120.0;
+inline constexpr double kFallbackHorizon = 4.0;
+double DefaultHorizon(const models::RobotModel<double>& robot,
+                      const controllers::Controller& controller, const Eigen::VectorXd& q_d,
+                      const SimulatorOptions& simulation);
+
 /// Empty when a trajectory of options.horizon fits the simulator's limits (ValidateLength in
 /// simulator.h) with `simulation`, of which the basin keeps each trajectory's end state only;
 /// else "`field` = HORIZON: RULE".
@@ -58,7 +76,10 @@ struct BasinResult {
   Eigen::VectorXd axis;            ///< the grid values of either axis [rad], size grid
   double cell{0.0};                ///< grid spacing h = 2R/(grid − 1) [rad]
   std::vector<char> converged;     ///< per point, 1 when converged
-  std::vector<char> failed;        ///< per point, 1 when the simulation itself failed
+  /// Per point, 1 when the run diverged, hit the step limit or left the joint limits.
+  std::vector<char> failed;
+  std::vector<char> outside;       ///< per point, 1 when its start is outside the joint limits
+  int outside_count{0};
   std::vector<double> final_error;     ///< max_k |q̃_k(horizon)| [rad]; +inf on failure
   std::vector<double> final_velocity;  ///< max_k |q̇_k(horizon)| [rad/s]; +inf on failure
   int converged_count{0};

@@ -111,9 +111,18 @@ nlohmann::json CertifiedJson(const proofs::CertifiedSlice& slice,
           {"certified_not_converged_count", c.certified_not_converged.size()}};
 }
 
-// One character per grid point ('#' converged, '.' not, 'x' simulation failed), rows from the
-// top (q̃_J largest), at most 61 columns: larger grids are sampled at every k-th point.
-// With a certified slice, certified points are 'C' (converged) or '!' (did not converge).
+// The map's character of a grid point: '#' converged, '.' still moving at the horizon, 'x'
+// diverged or left the joint limits, '-' a start outside the joint limits (not simulated).
+char MapChar(const analysis::BasinResult& basin, int index) {
+  return basin.outside[index]     ? '-'
+         : basin.failed[index]    ? 'x'
+         : basin.converged[index] ? '#'
+                                  : '.';
+}
+
+// One MapChar per grid point, rows from the top (q̃_J largest), at most 61 columns: larger
+// grids are sampled at every k-th point. With a certified slice, certified points are 'C'
+// (converged) or '!' (did not converge).
 void PrintMap(const analysis::BasinResult& basin, const analysis::CertifiedComparison* certified,
               std::ostream& out) {
   const int grid = basin.options.grid;
@@ -126,7 +135,7 @@ void PrintMap(const analysis::BasinResult& basin, const analysis::CertifiedCompa
         out << (basin.converged[index] ? 'C' : '!');
         continue;
       }
-      out << (basin.failed[index] ? 'x' : basin.converged[index] ? '#' : '.');
+      out << MapChar(basin, index);
     }
     out << "\n";
   }
@@ -140,7 +149,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     std::string slice{"1,2"};
     int grid{101};
     double range_deg{180.0};
-    double horizon{analysis::BasinOptions{}.horizon};
+    double horizon{0.0};
     double tolerance_deg{analysis::BasinOptions{}.position_tolerance * kDeg};
     int threads{0};
     std::string integrator;
@@ -161,7 +170,9 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
   command->add_option("--range-deg", options->range_deg,
                       "half-width R of the grid: q~ in [-R, R] degrees on both axes")
       ->capture_default_str();
-  command->add_option("--horizon", options->horizon, "simulated time per trajectory [s]")
+  command->add_option("--horizon", options->horizon,
+                      "simulated time per trajectory [s]; 0: 8 time constants of the loop's "
+                      "slowest mode at the set-point (docs/config.md)")
       ->capture_default_str();
   command->add_option("--tolerance-deg", options->tolerance_deg,
                       "converged: max |q~| at the horizon within this many degrees")
@@ -196,10 +207,11 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       found << options->range_deg;
       throw InputError("--range-deg", "", "a finite angle > 0 degrees", found.str());
     }
-    if (!(options->horizon > 0.0) || !std::isfinite(options->horizon)) {
+    if (!(options->horizon >= 0.0) || !std::isfinite(options->horizon)) {
       std::ostringstream found;
       found << options->horizon;
-      throw InputError("--horizon", "", "a finite time > 0 s", found.str());
+      throw InputError("--horizon", "", "a finite time > 0 s (0: from the slowest mode)",
+                       found.str());
     }
     if (!(options->tolerance_deg > 0.0) || !std::isfinite(options->tolerance_deg)) {
       std::ostringstream found;
@@ -262,6 +274,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
     if (slice) comparison = analysis::CompareWithCertified(basin, slice->inside);
     int failed = 0;
     for (char f : basin.failed) failed += f;
+    const int moving = basin.points() - basin.converged_count - failed - basin.outside_count;
 
     if (options->json) {
       nlohmann::json grid = nlohmann::json::array();
@@ -269,7 +282,7 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
         std::string row;
         for (int a = 0; a < basin.options.grid; ++a) {
           const int index = basin.Index(a, b);
-          row += basin.failed[index] ? 'x' : basin.converged[index] ? '#' : '.';
+          row += MapChar(basin, index);
         }
         grid.push_back(row);
       }
@@ -304,13 +317,17 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
           {"points", basin.points()},
           {"converged_count", basin.converged_count},
           {"failed_count", failed},
+          {"moving_count", moving},
+          {"outside_count", basin.outside_count},
+          {"joint_limits", analysis::ToString(simulation.joint_limits)},
           {"covers_grid", basin.CoversGrid()},
           {"converged_area", basin.converged_area},
           {"grid_area", basin.grid_area},
           {"region", RegionJson(basin.region)},
           {"map", grid},
           {"map_legend", "rows from q~_J = -range up, characters from q~_I = -range right; "
-                         "# converged, . not converged, x simulation failed"},
+                         "# converged, . still moving at the horizon, x diverged or left the "
+                         "joint limits, - start outside the joint limits (not simulated)"},
           {"final_error", final_error},
           {"certified", slice ? CertifiedJson(*slice, *comparison, basin, verdict)
                               : nlohmann::json(nullptr)},
@@ -324,8 +341,12 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       std::cout << std::setprecision(4);
       std::cout << "robot " << config.robot.name << ", controller " << controller->Name()
                 << ", set-point (";
-      for (Eigen::Index k = 0; k < q_d.size(); ++k) std::cout << (k ? ", " : "") << q_d[k] * kDeg;
-      std::cout << ") deg\n";
+      for (int k = 0; k < config.robot.dof(); ++k) {
+        const bool revolute = config.robot.joints[k].type == models::JointType::kRevolute;
+        std::cout << (k ? ", " : "") << (revolute ? q_d[k] * kDeg : q_d[k])
+                  << (revolute ? " deg" : " m");
+      }
+      std::cout << ")\n";
       std::cout << "slice q~" << joint_i + 1 << " x q~" << joint_j + 1 << " in [-"
                 << options->range_deg << ", " << options->range_deg << "] deg, "
                 << basin.options.grid << " x " << basin.options.grid << " grid (cell "
@@ -337,8 +358,10 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
                 << " deg and |qd| <= " << basin.options.velocity_tolerance
                 << " rad/s at the horizon\n";
       std::cout << "converged " << basin.converged_count << " of " << basin.points()
-                << " points (" << 100.0 * basin.converged_count / basin.points() << " %)"
-                << (failed ? ", " + std::to_string(failed) + " simulation(s) failed" : "")
+                << " points (" << 100.0 * basin.converged_count / basin.points() << " %), "
+                << moving << " still moving at the horizon, " << failed
+                << " diverged or left the joint limits, " << basin.outside_count
+                << " outside the limits (not simulated)"
                 << (basin.CoversGrid() ? ": the basin covers the whole grid" : "") << "\n";
       std::cout << "converged area " << basin.converged_area << " rad^2 ("
                 << basin.converged_area * kDeg * kDeg << " deg^2) of " << basin.grid_area
@@ -367,7 +390,9 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       } else {
         std::cout << "certified slice: none (" << no_slice_reason << ")\n";
       }
-      std::cout << "map (# converged, . not, x failed" << (slice ? ", C certified, ! certified "
+      std::cout << "map (# converged, . still moving, x diverged or left the limits, - outside "
+                   "the limits"
+                << (slice ? ", C certified, ! certified "
                                                                   "but not converged"
                                                              : "")
                 << "; q~" << joint_i + 1 << " to the right, q~" << joint_j + 1 << " up):\n";

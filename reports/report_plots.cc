@@ -115,14 +115,15 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
                    const std::optional<analysis::CertifiedComparison>& certified) {
   const int grid = basin.options.grid;
   const double half = 0.5 * basin.cell * kDeg;
-  std::ostringstream converged = DataStream(), diverged = DataStream(), failed = DataStream(),
-                     outline = DataStream(), inside = DataStream();
+  std::ostringstream converged = DataStream(), moving = DataStream(), failed = DataStream(),
+                     outside = DataStream(), outline = DataStream(), inside = DataStream();
   for (int b = 0; b < grid; ++b) {
     for (int a = 0; a < grid; ++a) {
       const int index = basin.Index(a, b);
-      std::ostringstream& out = basin.failed[index]      ? failed
+      std::ostringstream& out = basin.outside[index]     ? outside
+                                : basin.failed[index]    ? failed
                                 : basin.converged[index] ? converged
-                                                         : diverged;
+                                                         : moving;
       out << basin.axis[a] * kDeg << " " << basin.axis[b] * kDeg << "\n";
       if (certified && certified->inside[index])
         inside << basin.axis[a] * kDeg << " " << basin.axis[b] * kDeg << "\n";
@@ -139,7 +140,7 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
   }
   // gnuplot refuses to plot an empty file: every file gets at least a point off the plot.
   const double off = 1e9;
-  for (std::ostringstream* s : {&converged, &diverged, &failed, &outline, &inside})
+  for (std::ostringstream* s : {&converged, &moving, &failed, &outside, &outline, &inside})
     if (s->str().empty()) *s << off << " " << off << "\n";
   const std::string i = std::to_string(basin.options.joint_i + 1),
                     j = std::to_string(basin.options.joint_j + 1);
@@ -151,10 +152,12 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
          << "h = " << half << "\n"
          << "plot 'converged.dat' using 1:2:(h):(h) with boxxyerror fs solid 0.55 noborder "
             "lc rgb '#7fbf7f' title 'converged', "
-            "'diverged.dat' using 1:2:(h):(h) with boxxyerror fs solid 0.55 noborder "
-            "lc rgb '#e8a0a0' title 'not converged', "
+            "'moving.dat' using 1:2:(h):(h) with boxxyerror fs solid 0.55 noborder "
+            "lc rgb '#e8a0a0' title 'still moving at the horizon', "
             "'failed.dat' using 1:2:(h):(h) with boxxyerror fs solid 0.8 noborder "
-            "lc rgb '#555555' title 'simulation failed', "
+            "lc rgb '#555555' title 'diverged or left the limits', "
+            "'outside.dat' using 1:2:(h):(h) with boxxyerror fs pattern 4 noborder "
+            "lc rgb '#999999' title 'outside the limits (not simulated)', "
             "'outline.dat' with lines lw 1.5 lc rgb '#176117' title 'converged region', "
             "'inside.dat' using 1:2 with points pt 7 ps 0.9 lc rgb '#1f5fa8' title "
             "'certified (grid points)'";
@@ -162,13 +165,16 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
   spec.name = "basin";
   spec.caption = "Empirical basin on the (q̃_" + i + ", q̃_" + j +
                  ") slice: each cell is one simulated start (other errors and velocities zero, "
-                 "saturation on), coloured by whether it converged at the horizon; blue points "
+                 "saturation on), coloured by whether it converged, was still moving at the "
+                 "horizon, or diverged or left the joint limits; starts outside the joint limits "
+                 "are not simulated; blue points "
                  "are grid points inside the certified slice [deg].";
   spec.width = 640;
   spec.height = 520;
   spec.data = {{"converged.dat", converged.str()},
-               {"diverged.dat", diverged.str()},
+               {"moving.dat", moving.str()},
                {"failed.dat", failed.str()},
+               {"outside.dat", outside.str()},
                {"outline.dat", outline.str()},
                {"inside.dat", inside.str()}};
   spec.script = script.str();

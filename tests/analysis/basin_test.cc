@@ -1,7 +1,10 @@
 #include "analysis/basin.h"
 
+#include <limits>
 #include <numbers>
 #include <random>
+
+#include <Eigen/Eigenvalues>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +14,7 @@
 #include "controllers/pd_gravity.h"
 #include "controllers/reyes_family.h"
 #include "tests/analysis/meza_gains.h"
+#include "models/inertia.h"
 #include "tests/support/test_robots.h"
 
 namespace robocert::analysis {
@@ -163,6 +167,62 @@ TEST(Basin, CertifiedSliceComparison) {
   EXPECT_NEAR(c.ratio, 13.0 / 81.0, 1e-12);
   EXPECT_TRUE(c.certified_not_converged.empty());
   ASSERT_EQ(c.region.size(), 1u);
+}
+
+// PD + exact gravity compensation without friction linearises at (q_d, 0) to
+// ẍ = −M(q_d)⁻¹ (K_p q̃ + K_v q̇): the default horizon is 8 / (the slowest decay rate) of that
+// matrix, computed here from M(q_d) directly.
+TEST(Basin, DefaultHorizonIsEightSlowestTimeConstants) {
+  const auto robot = testing::CiceseArm();
+  const Eigen::Vector2d Kp(300, 1), Kv(40, 2);  // the elbow overdamped: a slow mode near 0.5/s
+  const controllers::PdGravity pd({Kp, Kv}, robot, 2);
+  SimulatorOptions frictionless = Sampled(false);
+  frictionless.viscous_friction = Eigen::VectorXd::Zero(2);
+  frictionless.coulomb_friction = Eigen::VectorXd::Zero(2);
+  const Eigen::Matrix2d M_inv = models::Inertia(robot, Eigen::VectorXd(kSetpoint)).inverse();
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  A.topRightCorner<2, 2>().setIdentity();
+  A.bottomLeftCorner<2, 2>() = -M_inv * Kp.asDiagonal();
+  A.bottomRightCorner<2, 2>() = -M_inv * Kv.asDiagonal();
+  const Eigen::Vector4cd lambda = Eigen::EigenSolver<Eigen::Matrix4d>(A).eigenvalues();
+  double slowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) slowest = std::min(slowest, -lambda[k].real());
+  const double expected = kHorizonTimeConstants / slowest;
+  ASSERT_GT(expected, kMinHorizon);
+  ASSERT_LT(expected, kMaxHorizon);
+  EXPECT_NEAR(DefaultHorizon(robot, pd, kSetpoint, frictionless), expected, 1e-5 * expected);
+
+  // horizon 0 asks for it; the result records the horizon used.
+  BasinOptions options;
+  options.grid = 3;
+  options.horizon = 0.0;
+  const BasinResult basin = ComputeBasin(robot, pd, kSetpoint, frictionless, options);
+  EXPECT_DOUBLE_EQ(basin.options.horizon, DefaultHorizon(robot, pd, kSetpoint, frictionless));
+}
+
+// The elbow limited to ±2 rad around q_d2 = π/2: grid rows whose start q_2(0) = π/2 − q̃_2 lies
+// above 2 rad (q̃_2 < −0.43: 5 of 11 rows) are outside the limits and not simulated.
+TEST(Basin, StartsOutsideTheJointLimitsAreNotSimulated) {
+  auto robot = testing::CiceseArm();
+  robot.joints[1].position_lower = -2.0;
+  robot.joints[1].position_upper = 2.0;
+  const controllers::PdGravity pd({Eigen::Vector2d(300, 30), Eigen::Vector2d(40, 2)}, robot, 2);
+  BasinOptions options;
+  options.grid = 11;
+  options.horizon = 2.0;
+  const BasinResult basin = ComputeBasin(robot, pd, kSetpoint, Sampled(false), options);
+  EXPECT_EQ(basin.outside_count, 5 * 11);
+  for (int b = 0; b < 11; ++b) {
+    for (int a = 0; a < 11; ++a) {
+      const int index = basin.Index(a, b);
+      const double q2 = kSetpoint[1] - basin.axis[b];
+      EXPECT_EQ(basin.outside[index] != 0, q2 < -2.0 || q2 > 2.0) << a << "," << b;
+      if (basin.outside[index]) {
+        EXPECT_FALSE(basin.converged[index]);
+        EXPECT_FALSE(basin.failed[index]);
+      }
+    }
+  }
 }
 
 TEST(Basin, RejectsBadOptionsByTheirCommandLineNames) {
