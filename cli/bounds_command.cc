@@ -118,6 +118,20 @@ void PrintTable(const analysis::JointSpaceBounds& b) {
               b.time_limit_hit ? "; the time limit stopped a search before its gap target: the bounds are sound but may be loose" : "");
 }
 
+// A --box reaching past a joint's limits is allowed (the bounds hold on the box given) but
+// covers positions the robot cannot take: say so on stderr, joints from 1.
+void WarnOutsideLimits(const models::RobotModel<double>& robot, const models::JointBox& box) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const models::Joint<double>& joint = robot.joints[i];
+    if (box.lower[i] >= joint.position_lower && box.upper[i] <= joint.position_upper) continue;
+    std::fprintf(stderr,
+                 "bounds: warning: --box joint %d (%s) [%g, %g] reaches outside its limits "
+                 "[%g, %g] %s\n",
+                 i + 1, joint.name.c_str(), box.lower[i], box.upper[i], joint.position_lower,
+                 joint.position_upper, joint.type == models::JointType::kRevolute ? "rad" : "m");
+  }
+}
+
 }  // namespace
 
 void AddBoundsCommand(CLI::App& app, int* exit_code) {
@@ -146,6 +160,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
     if (const std::string message = analysis::Validate(arguments->options); !message.empty())
       throw InputError("command line", message.substr(0, message.find(' ')), message);
     analysis::ValidateJointBox(robot, box, "--box");
+    WarnOutsideLimits(robot, box);
     analysis::CacheOptions cache;
     cache.read = cache.write = !arguments->no_cache;
     const analysis::JointSpaceBounds bounds = analysis::CachedJointSpaceBounds(
