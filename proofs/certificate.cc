@@ -76,6 +76,12 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
   } else {
     certificate.falsification = FalsifyPdFamily(theorem, config.controller, config.robot, setpoints, falsify);
   }
+  if (const auto& c = certificate.falsification->counterexample; c && c->kind == "step limit") {
+    certificate.verdict = Verdict::kInconclusive;
+    certificate.reason = "the falsification could not simulate a start within the step limit "
+                         "(step " + std::to_string(c->step) + "): " + c->message;
+    return certificate;
+  }
   if (const auto& c = certificate.falsification->counterexample) {
     certificate.verdict = Verdict::kRefuted;
     certificate.reason = "counterexample (" + c->kind + ", step " + std::to_string(c->step) + "): " + c->message;

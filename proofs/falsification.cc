@@ -32,13 +32,14 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   return o;
 }
 
-// A run that stopped early is a counterexample: "diverged" as such, a run stopped by the
-// simulator's work bound as "not converged" (so a longer horizon is tried, as for a slow run).
+// A run that stopped early: "diverged" is a counterexample; "step limit" (the simulator's work
+// bound) says the simulation could not follow the start, which certify reports as
+// inconclusive. Neither is retried with a longer horizon.
 std::optional<Counterexample> Stopped(const analysis::SimulationTrace& trace, int step,
                                       const Eigen::VectorXd& x0) {
   if (trace.stopped.empty()) return std::nullopt;
   const bool diverged = trace.stopped.rfind("diverged", 0) == 0;
-  return Counterexample{diverged ? "diverged" : "not converged", step, x0,
+  return Counterexample{diverged ? "diverged" : "step limit", step, x0,
                         std::numeric_limits<double>::infinity(), trace.stopped};
 }
 

@@ -41,7 +41,9 @@ struct FalsificationOptions {
 
 /// A state that breaks the certificate.
 struct Counterexample {
-  std::string kind;         ///< "not converged", "V increased" or "V̇ > 0"
+  /// "not converged", "V increased", "V̇ > 0", "diverged" or "step limit" (the simulator's work
+  /// bound stopped the run: certify reports inconclusive)
+  std::string kind;
   int step{0};              ///< the set-point (step of the task) it belongs to
   Eigen::VectorXd state;    ///< x(0) = (q̃, q̇, ω) (PD family: (q̃, q̇)) [rad, rad/s, rad·s]
   double value{0.0};        ///< V(T)/V(0), the rise of V, or V̇

@@ -132,6 +132,15 @@ TEST(SimulateCommand, ChattyOrStiffRunsStopAtTheStepLimit) {
   }
 }
 
+// Certify: a falsification start the simulator cannot follow within the step limit makes the
+// verdict inconclusive (exit 3), not refuted and not an internal error.
+TEST(CertifyFalsification, StartStoppedByTheStepLimitIsInconclusive) {
+  const auto r = RunCli("certify " + kData + "certify-huge-gains.yaml");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_THAT(r.out, StartsWith("INCONCLUSIVE: the falsification could not simulate a start "
+                                "within the step limit"));
+}
+
 // 5000 set-points of 1 ms: the work grows linearly with their number (it grew quadratically).
 TEST(SimulateCommand, ManySetpointsRunInLinearWork) {
   const std::filesystem::path path =
