@@ -57,7 +57,7 @@ std::string Validate(const BasinOptions& options, int n);
 /// mode, or a law that is not differentiable there).
 inline constexpr double kHorizonTimeConstants = 8.0;
 inline constexpr double kMinHorizon = 2.0;
-inline constexpr double kMaxHorizon = 120.0;
+inline constexpr double kMaxHorizon = 60.0;
 inline constexpr double kFallbackHorizon = 4.0;
 double DefaultHorizon(const models::RobotModel<double>& robot,
                       const controllers::Controller& controller, const Eigen::VectorXd& q_d,
