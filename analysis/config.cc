@@ -193,7 +193,7 @@ SimulatorOptions ReadSimulation(const YamlField& s, const controllers::JointUnit
           ReadGains(*v, n, u.Describe("viscous coefficients in {e}·s/{p}"), false));
     }
     if (auto c = f->Optional("coulomb")) {
-      o.coulomb_friction = ReadGains(*c, n, u.Describe("Coulomb forces in {e}"), false);
+      o.coulomb_friction = ReadGains(*c, n, u.Describe("levels of Coulomb friction in {e}"), false);
     }
     if (auto v = f->Optional("coulomb_velocity_scale")) {
       o.coulomb_velocity_scale =
