@@ -114,6 +114,12 @@ void Falsify(const analysis::Config& config, const analysis::JointSpaceBounds& b
     certificate.falsification =
         FalsifyPdFamily(theorem, config.controller, config.robot, setpoints, falsify);
   }
+  if (const auto& c = certificate.falsification->counterexample; c && c->kind == "step limit") {
+    certificate.verdict = Verdict::kInconclusive;
+    certificate.reason = "the falsification could not simulate a start within the step limit "
+                         "(step " + std::to_string(c->step) + "): " + c->message;
+    return;
+  }
   if (const auto& c = certificate.falsification->counterexample) {
     certificate.verdict = Verdict::kRefuted;
     certificate.reason =
@@ -188,6 +194,12 @@ void CheckBand(const analysis::Config& config, const Eigen::VectorXd& band,
   falsify.steady_state_band = band;
   certificate.falsification = FalsifyPdFamily(certificate.theorem, config.controller, config.robot,
                                               config.task.setpoints, falsify);
+  if (const auto& c = certificate.falsification->counterexample; c && c->kind == "step limit") {
+    certificate.reason += "; the rest band " + Vector(band) +
+                          " rad could not be checked: a start reached the step limit (step " +
+                          std::to_string(c->step) + "): " + c->message;
+    return;
+  }
   if (const auto& c = certificate.falsification->counterexample) {
     certificate.verdict = Verdict::kRefuted;
     certificate.reason = "the rest band " + Vector(band) + " rad is broken (step " +

@@ -28,6 +28,7 @@ analysis::SimulatorOptions IdealLoop(int n, double output_period) {
   o.output_period = output_period;
   o.viscous_friction = Eigen::VectorXd::Zero(n);
   o.coulomb_friction = Eigen::VectorXd::Zero(n);
+  o.joint_limits = analysis::JointLimitMode::kIgnore;  // the theorems' loop has no limits
   return o;
 }
 
@@ -65,6 +66,17 @@ bool FollowsTheoremV(const FalsificationOptions& options, const models::RobotMod
       o.encoder_counts > 0 || !o.plant.IsIdentity())
     return false;
   return !HasCoulombFriction(robot, o) && trace.tau == trace.tau_cmd;
+}
+
+// A run that stopped early: "diverged" is a counterexample; "step limit" (the simulator's work
+// bound) says the simulation could not follow the start, which certify reports as
+// inconclusive. Neither is retried with a longer horizon.
+std::optional<Counterexample> Stopped(const analysis::SimulationTrace& trace, int step,
+                                      const Eigen::VectorXd& x0) {
+  if (trace.stopped.empty()) return std::nullopt;
+  const bool diverged = trace.stopped.rfind("diverged", 0) == 0;
+  return Counterexample{diverged ? "diverged" : "step limit", step, x0,
+                        std::numeric_limits<double>::infinity(), trace.stopped};
 }
 
 // A point of the unit ball in `dims` dimensions from the scrambled Halton point
@@ -170,6 +182,7 @@ RunOutcome RunMeza(const MezaLaw& law, const MezaClosedLoop& loop,
   const analysis::SimulationTrace trace = analysis::Simulate(
       robot, started, task, SimulatedLoop(options, robot, std::min(5e-3, horizon / 400.0)));
   const bool follows_v = FollowsTheoremV(options, robot, trace);
+  if (auto c = Stopped(trace, step, x0)) return {c};
   // ω(t) = ω(0) + α ∫₀ᵗ q̃ + q̃(t) − q̃(0), the integral by the trapezoid rule with its end
   // correction (Euler–Maclaurin, exact for cubics), h²/12 (f'(a) − f'(b)) with f' = dq̃/dt = −q̇
   // exact on the trace: its error is O(h⁴). On the Meza example the largest rise of V between
@@ -378,6 +391,7 @@ FalsificationResult FalsifyPdFamily(const ControllerTheorem& theorem,
         robot, *controller, task, SimulatedLoop(options, robot, horizon / 400.0));
     Eigen::VectorXd x0(2 * n);
     x0 << e0, Eigen::VectorXd::Zero(n);
+    if (auto c = Stopped(trace, step, x0)) return {c};
     const int last = trace.samples() - 1;
     const Eigen::VectorXd e_end = q_d - trace.q.col(last);
     const double no_decay = std::numeric_limits<double>::quiet_NaN();  // no V to follow
