@@ -43,21 +43,6 @@ Obligation Hypothesis(std::string id, std::string statement, bool holds, bool de
 
 bool AnyPositive(const Eigen::VectorXd& v) { return v.size() > 0 && (v.array() > 0.0).any(); }
 
-// f⁻¹(y) for the PD family's shapes: the largest |x| with |f(x)| ≤ y.
-double InverseShape(PdShape shape, double y) {
-  switch (shape) {
-    case PdShape::kLinear:
-      return y;
-    case PdShape::kTanh:
-      return y < 1.0 ? std::atanh(y) : kInfinity;
-    case PdShape::kSinh:
-      return std::asinh(y);
-    case PdShape::kAtan:
-      return y < std::numbers::pi / 2 ? std::tan(y) : kInfinity;
-  }
-  return kInfinity;
-}
-
 // PD + exact ĝ with Coulomb friction f_c and encoder error |e_i| ≤ Δ/2: V = ½q̇ᵀMq̇ + U(K_p, q̃)
 // has V̇ = −q̇ᵀ(K_v f(Λ_v q̇) + Bq̇ + f_c sign q̇) ≤ 0, so (LaSalle, for the Filippov solutions)
 // the loop comes to rest where K_p f(Λ(q̃ − e)) = g(q) − g(q + e) + τ_f with |τ_f,i| ≤ f_c,i:

@@ -25,21 +25,6 @@ Obligation Make(std::string id, std::string equation, int joint, std::string sta
 
 Range Exactly(double x) { return {x, x}; }
 
-// f⁻¹(y) for y in [0, sup f): the largest |x| with |f(x)| ≤ y.
-double InverseShape(PdShape shape, double y) {
-  switch (shape) {
-    case PdShape::kLinear:
-      return y;
-    case PdShape::kTanh:
-      return y < 1.0 ? std::atanh(y) : kInfinity;
-    case PdShape::kSinh:
-      return std::asinh(y);
-    case PdShape::kAtan:
-      return y < M_PI / 2 ? std::tan(y) : kInfinity;
-  }
-  return kInfinity;
-}
-
 void AddGainConditions(const PdFamilyLaw& law, std::vector<Obligation>& out) {
   for (int i = 0; i < law.Kp.size(); ++i) {
     out.push_back(Make("reyes.kp_diagonal_positive", "(3)", i,
@@ -137,6 +122,20 @@ void AddTorqueLimits(const PdFamilyLaw& law, const PdFamilyBounds& bounds, PdFam
 }
 
 }  // namespace
+
+double InverseShape(PdShape shape, double y) {
+  switch (shape) {
+    case PdShape::kLinear:
+      return y;
+    case PdShape::kTanh:
+      return y < 1.0 ? std::atanh(y) : kInfinity;
+    case PdShape::kSinh:
+      return std::asinh(y);
+    case PdShape::kAtan:
+      return y < M_PI / 2 ? std::tan(y) : kInfinity;
+  }
+  return kInfinity;
+}
 
 double ShapeSupremum(PdShape shape) {
   switch (shape) {

@@ -58,6 +58,9 @@ struct PdFamilyResult {
 /// sup_x |f(x)|: 1 for tanh, π/2 for arctan, +∞ for the linear law and sinh.
 double ShapeSupremum(PdShape shape);
 
+/// f⁻¹(y) for y ≥ 0: the largest |x| with |f(x)| ≤ y (+∞ from sup f on).
+double InverseShape(PdShape shape, double y);
+
 /// Evaluates the Proposition (or, without gravity compensation, the PD equilibrium result).
 /// Torque-limit checks are reported beside it: they do not decide global asymptotic stability
 /// of the unsaturated loop, but a saturated law whose bound is within the limits is certified
