@@ -1,8 +1,10 @@
 #include "proofs/certificate.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "models/reachable_box.h"
+#include "proofs/certified_slice.h"
 #include "proofs/equilibrium_torque.h"
 
 namespace robocert::proofs {
@@ -212,6 +214,41 @@ void CheckBand(const analysis::Config& config, const Eigen::VectorXd& band,
                         " simulated ends inside)";
 }
 
+// Whether the law may saturate on a loop that saturates: some torque bound is not proven below
+// its limit.
+bool MaySaturate(const analysis::Config& config, const ControllerTheorem& theorem) {
+  if (!config.simulation.saturation) return false;
+  for (const Obligation& o : theorem.obligations)
+    if (o.id == "reyes.torque_within_limits" && o.status != Status::kHolds) return true;
+  return false;
+}
+
+// The PD family's global result is the unsaturated loop's; on a saturated loop whose law may
+// saturate, the regions free of saturation are what holds for it, said beside the verdict.
+void AddSaturatedRegions(const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
+                         Certificate& certificate) {
+  const ControllerTheorem& theorem = certificate.theorem;
+  if (theorem.kind != TheoremKind::kPdFamily || theorem.status != Status::kHolds ||
+      !MaySaturate(config, theorem))
+    return;
+  for (int step = 0; step < static_cast<int>(config.task.setpoints.size()); ++step)
+    certificate.saturated_regions.push_back(PdSaturatedRegion(certificate, config, bounds, step));
+  const SaturatedRegion& first = certificate.saturated_regions.front();
+  certificate.reason += "; the law may saturate: the global result is the unsaturated loop's, and ";
+  if (!(first.level > 0.0)) {
+    certificate.reason += "no region free of saturation is certified (" + first.reason + ")";
+    return;
+  }
+  bool revolute = true;
+  for (const auto& joint : config.robot.joints)
+    revolute = revolute && joint.type == models::JointType::kRevolute;
+  char extent[64];
+  std::snprintf(extent, sizeof extent, revolute ? "%.4g deg" : "%.4g (rad or m)",
+                first.q_tilde_cube * (revolute ? 180.0 / M_PI : 1.0));
+  certificate.reason += "with saturation starts at rest within " + std::string(extent) +
+                        " on every joint at once converge";
+}
+
 }  // namespace
 
 Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds) {
@@ -235,6 +272,7 @@ Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBo
              certificate.theorem.status == Status::kHolds && OnlyFrictionFails(check)) {
     CheckBand(config, *check.steady_state_band, certificate);
   }
+  AddSaturatedRegions(config, bounds, certificate);
   if (!certificate.loop.Smooth()) {
     certificate.ideal_loop =
         certificate.verdict == Verdict::kCertified

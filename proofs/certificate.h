@@ -36,6 +36,18 @@ struct IdealLoopVerdict {
   std::string reason;
 };
 
+/// The PD family's certified set for the saturated loop about one set-point: starts at rest with
+/// U(K_p, q̃(0)) < level never reach an actuator limit, so there the saturated loop is the
+/// unsaturated one and the global result applies (V = ½q̇ᵀMq̇ + U does not increase).
+struct SaturatedRegion {
+  int step{0};         ///< the set-point (task step)
+  double level{0.0};   ///< V* [J]; 0 when nothing is certified (then `reason` says why)
+  Eigen::VectorXd q_tilde_axis;  ///< guaranteed |q̃_k(0)| from rest, each joint alone [rad or m]
+  double q_tilde_cube{0.0};      ///< guaranteed max_k |q̃_k(0)|, all joints at once [rad or m]
+  std::string method;  ///< how V* was bounded
+  std::string reason;  ///< why it is empty
+};
+
 struct Certificate {
   /// About the config's loop (`loop`): a deciding loop hypothesis that fails rejects it, a
   /// necessary condition of the loop that fails refutes it.
@@ -56,6 +68,9 @@ struct Certificate {
   /// The ideal loop's verdict when the config's loop is not the ideal one (its falsification
   /// simulated only when the config's loop is not certified).
   std::optional<IdealLoopVerdict> ideal_loop;
+  /// The PD family on a saturated loop whose law may saturate: the region where saturation
+  /// provably never engages, per set-point (the global result is the unsaturated loop's).
+  std::vector<SaturatedRegion> saturated_regions;
 };
 
 /// Runs the pipeline on a parsed config with `bounds`, for the loop the config describes

@@ -389,6 +389,58 @@ Eigen::VectorXd MezaTorqueBound(const MezaLaw& law, const MezaRegion& region, co
   return out;
 }
 
+SaturatedRegion PdSaturatedRegion(const Certificate& certificate, const analysis::Config& config,
+                                  const analysis::JointSpaceBounds& bounds, int step) {
+  SaturatedRegion region;
+  region.step = step;
+  const PdFamilyLaw& law = *certificate.theorem.pd_law;
+  const int n = static_cast<int>(law.Kp.size());
+  if (!law.gravity_compensation || !law.exact_gravity) {
+    region.reason = "ĝ ≠ g or no gravity compensation: no region converges to q_d";
+    return region;
+  }
+  if (law.shape == PdShape::kSinh) {
+    region.reason = "the sinh law's torque is unbounded in q̇: no sublevel set free of saturation";
+    return region;
+  }
+  const Eigen::VectorXd& q_d = config.task.setpoints[step];
+  std::string why;
+  const double level = law.shape == PdShape::kLinear
+                           ? PdGravityLevel(law, bounds, config.robot, q_d, &why)
+                           : ShapedLevel(law, bounds, config.robot, q_d, &why);
+  if (!(level > 0.0) || !std::isfinite(level)) {
+    region.reason = std::isfinite(level) ? why : "no actuator limit bounds the level";
+    return region;
+  }
+  region.level = level;
+  // U(K_p, q̃) for every joint at a·(unit k) or at a on every joint; both grow with a.
+  const auto u = [&law](int k, double x) {
+    return law.shape == PdShape::kLinear
+               ? 0.5 * law.Kp[k] * x * x
+               : law.Kp[k] / law.lambda[k] * Potential(law.shape, law.lambda[k] * x);
+  };
+  const auto largest_below = [level](const std::function<double(double)>& f) {
+    double lo = 0.0, hi = 1.0;
+    while (f(hi) < level && hi < 1e6) hi *= 2;
+    for (int it = 0; it < 200; ++it) (f(0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
+    return lo * (1.0 - 1e-9);  // inside: libm's few-ulp errors in F are far below 1e-9
+  };
+  region.q_tilde_axis.resize(n);
+  for (int k = 0; k < n; ++k)
+    region.q_tilde_axis[k] = largest_below([&](double a) { return u(k, a); });
+  region.q_tilde_cube = largest_below([&](double a) {
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) sum += u(k, a);
+    return sum;
+  });
+  region.method = law.shape == PdShape::kLinear
+                      ? "½ q̃ᵀK_p q̃ < V* from rest, V* from √(2V)(√k_p + k_v/√λ_min(M)) + max|g| "
+                        "under every limit"
+                      : "U(K_p, q̃) < V_r from rest, V_r from k_p|f(λq̃)| + k_v sup f + max|g| "
+                        "under every limit";
+  return region;
+}
+
 CertifiedSlice MakeCertifiedSlice(const Certificate& certificate, const analysis::Config& config,
                                   const analysis::JointSpaceBounds& bounds, int joint_i,
                                   int joint_j, int step, SliceStart start, bool saturation) {

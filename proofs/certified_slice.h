@@ -82,6 +82,12 @@ struct CertifiedSlice {
 Eigen::VectorXd MezaTorqueBound(const MezaLaw& law, const MezaRegion& region, const Eigen::VectorXd& s,
                                 const analysis::JointSpaceBounds& bounds);
 
+/// The PD family's saturated region about set-point `step` (exact gravity compensation; the
+/// linear, tanh and arctan laws): the levels of the slices below, with the guaranteed initial
+/// errors from rest per joint and all joints at once, rounded inward.
+SaturatedRegion PdSaturatedRegion(const Certificate& certificate, const analysis::Config& config,
+                                  const analysis::JointSpaceBounds& bounds, int step);
+
 /// The slice of `certificate` (computed by Certify for `config` with `bounds`) on joints
 /// (joint_i, joint_j) about set-point `step`, for runs with or without actuator saturation.
 /// @throws std::invalid_argument on joints or a step out of range.

@@ -205,6 +205,16 @@ nlohmann::json ToJson(const CertifyRecord& record) {
   j["ideal_loop"] = nullptr;
   if (const auto& ideal = c.ideal_loop)
     j["ideal_loop"] = {{"verdict", proofs::ToString(ideal->verdict)}, {"reason", ideal->reason}};
+  nlohmann::json saturated = nlohmann::json::array();
+  for (const proofs::SaturatedRegion& r : c.saturated_regions)
+    saturated.push_back({{"step", r.step + 1},
+                         {"level", Number(r.level)},
+                         {"q_tilde_axis", List(r.q_tilde_axis)},
+                         {"q_tilde_cube", Number(r.q_tilde_cube)},
+                         {"unit", "rad or m (per joint type)"},
+                         {"method", r.method},
+                         {"reason", r.reason}});
+  j["saturated_regions"] = saturated;
   j["bounds"] = record.bounds ? ToJson(*record.bounds) : nlohmann::json(nullptr);
   j["bounds_scope"] = nullptr;
   if (record.bounds)

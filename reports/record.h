@@ -33,8 +33,8 @@ std::string BoundsSourceText(const analysis::BoundsSource& source);
 /// The record as JSON: the provenance keys (provenance.h), robot, controller, verdict, reason,
 /// theorem, notes, obligations, alpha, eta, epsilon, region_of_attraction,
 /// steady_state_error_bound_deg (PD family, when known), falsification, loop, loop_hypotheses,
-/// loop_necessary_conditions, rest_band_deg, ideal_loop, bounds, bounds_scope (the box of the
-/// bounds and whether it holds every reachable position), bounds_source, seconds.
+/// loop_necessary_conditions, rest_band_deg, ideal_loop, saturated_regions, bounds, bounds_scope
+/// (the box of the bounds and whether it holds every reachable position), bounds_source, seconds.
 /// Angles at the edge are in degrees and say so (`_deg`); everything else is SI.
 nlohmann::json ToJson(const CertifyRecord& record);
 

@@ -213,5 +213,39 @@ TEST(CertifyPipeline, GlobalTheoremOnBoundsOverTheLimitsOnlyIsInconclusive) {
   EXPECT_EQ(unique->status, Status::kInconclusive);
 }
 
+// PD + ĝ on the CICESE arm (joint 2 limited to 15 N·m) may saturate: the global result is the
+// unsaturated loop's, and the saturated loop gets the sublevel set free of saturation. From rest
+// at the guaranteed error on every joint at once, with either sign, the saturated continuous
+// loop never clips a torque and converges; without saturation in the loop there is no region.
+TEST(CertifyPipeline, SaturatedPdLoopGetsTheRegionFreeOfSaturation) {
+  analysis::Config config = analysis::LoadConfig("examples/pd-gravity.yaml");
+  const Certification run = CertifyWithCache(config);
+  const Certificate& c = run.certificate;
+  ASSERT_EQ(c.verdict, Verdict::kCertified) << c.reason;
+  ASSERT_EQ(c.saturated_regions.size(), config.task.setpoints.size());
+  const SaturatedRegion& r = c.saturated_regions[0];
+  ASSERT_GT(r.level, 0.0) << r.reason;
+  EXPECT_THAT(c.reason, HasSubstr("the law may saturate"));
+  // Linear law: U = ½ q̃ᵀK_p q̃, so each axis is √(2V*/k_p,k) and the cube √(2V*/Σ k_p).
+  const Eigen::VectorXd& kp = c.theorem.pd_law->Kp;
+  for (int k = 0; k < kp.size(); ++k)
+    EXPECT_NEAR(r.q_tilde_axis[k], std::sqrt(2 * r.level / kp[k]), 1e-8 * r.q_tilde_axis[k]);
+  EXPECT_NEAR(r.q_tilde_cube, std::sqrt(2 * r.level / kp.sum()), 1e-8 * r.q_tilde_cube);
+  EXPECT_LT(r.q_tilde_cube, r.q_tilde_axis.minCoeff());
+  const auto controller = controllers::MakeController(config.controller, config.robot);
+  analysis::SimulatorOptions loop;  // continuous, saturated at the robot's limits
+  loop.output_period = 1e-3;
+  const Eigen::VectorXd& q_d = config.task.setpoints[0];
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::VectorXd q0 = q_d - sign * Eigen::VectorXd::Constant(kp.size(), r.q_tilde_cube);
+    const analysis::SimulationTrace trace = analysis::Simulate(
+        config.robot, *controller, analysis::SetpointTask(q_d, 10.0, q0), loop);
+    EXPECT_TRUE(trace.tau == trace.tau_cmd) << "a torque was clipped from sign " << sign;
+    EXPECT_LT((trace.q.col(trace.samples() - 1) - q_d).norm(), 1e-6);
+  }
+  config.simulation.saturation = false;
+  EXPECT_TRUE(CertifyWithCache(config).certificate.saturated_regions.empty());
+}
+
 }  // namespace
 }  // namespace robocert::proofs

@@ -181,8 +181,11 @@ TEST(LoopHypotheses, ViscousFrictionHoldsAndDoesNotDecide) {
   const Obligation* viscous = Find(check.hypotheses, "loop.viscous_friction_dissipates");
   ASSERT_NE(viscous, nullptr);
   EXPECT_EQ(viscous->status, Status::kHolds);
-  for (const Obligation& o : check.hypotheses)
-    if (o.decides) EXPECT_EQ(o.status, Status::kHolds) << o.id;
+  for (const Obligation& o : check.hypotheses) {
+    if (o.decides) {
+      EXPECT_EQ(o.status, Status::kHolds) << o.id;
+    }
+  }
 }
 
 TEST(LoopHypotheses, SpectralRadiusOnTheUnitCircleIsInconclusive) {
