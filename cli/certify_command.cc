@@ -135,7 +135,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
                       "report: basin half-width R, q~ in [-R, R] degrees")
       ->capture_default_str();
   command->add_option("--report-horizon", options->report_horizon,
-                      "report: simulated time per basin start [s]")
+                      "report: simulated time per basin start [s]; 0: 8 time constants of the "
+                      "loop's slowest mode, in [2, 60] s")
       ->capture_default_str();
   command->add_option("--report-start", options->report_start,
                       "report: the controller state of the slice's starts: auto (omega-zero "

@@ -451,7 +451,9 @@ Section SliceSection(const CertifyRecord& record, const ReportOptions& options) 
         << " deg), the other errors and all velocities zero, "
         << (basin_options.controller_state ? "the controller state of ω(0) = 0"
                                            : "the controller's own initial state")
-        << ", saturation on, horizon " << FormatNumber(basin_options.horizon) << " s; converged "
+        << ", saturation on, horizon " << FormatNumber(basin.options.horizon) << " s"
+        << (basin_options.horizon > 0.0 ? "" : " (automatic: from the loop's slowest mode)")
+        << "; converged "
         << "when max|q̃| ≤ " << Degrees(basin_options.position_tolerance) << " deg and max|q̇| ≤ "
         << FormatNumber(basin_options.velocity_tolerance) << " rad/s at the horizon. "
         << basin.converged_count << " of " << basin.points() << " starts converged; area "
@@ -570,8 +572,9 @@ std::string Validate(const ReportOptions& o) {
     m << "--report-grid = " << o.basin_grid << ": must be in 3..401";
   else if (!(o.basin_range > 0.0) || !std::isfinite(o.basin_range))
     m << "--report-range-deg = " << o.basin_range * kDeg << ": must be a finite angle > 0";
-  else if (!(o.basin_horizon > 0.0) || !std::isfinite(o.basin_horizon))
-    m << "--report-horizon = " << o.basin_horizon << ": must be a finite time > 0 s";
+  else if (!(o.basin_horizon >= 0.0) || !std::isfinite(o.basin_horizon))
+    m << "--report-horizon = " << o.basin_horizon
+      << ": must be a finite time > 0 s (0: from the slowest mode)";
   else if (o.zoom_points < 3)
     m << "zoom_points = " << o.zoom_points << ": must be >= 3";
   else if (o.threads < 0)

@@ -23,7 +23,9 @@ struct ReportOptions {
   /// fine ones). Points per axis (odd puts q̃ = 0 on the grid).
   int basin_grid{21};
   double basin_range{std::numbers::pi};  ///< q̃_1, q̃_2 ∈ [−R, R] [rad]
-  double basin_horizon{4.0};             ///< simulated time per start [s]
+  /// Simulated time per start [s]; 0: the basin's automatic horizon (analysis::DefaultHorizon,
+  /// from the loop's slowest mode), so that a slowly converging loop is not cut short.
+  double basin_horizon{0.0};
   int threads{0};                        ///< basin worker threads; 0: all cores
   int zoom_points{41};                   ///< samples per axis of the zoomed certified slice
   /// Which controller state the slice's starts stand for (proofs/certified_slice.h). Empty:

@@ -11,6 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "analysis/basin.h"
+#include "analysis/config.h"
+#include "controllers/controller_config.h"
+#include "reports/number_format.h"
 #include "tests/reports/report_support.h"
 
 namespace robocert {
@@ -220,6 +224,45 @@ TEST(CertifyReport, BadReportGridExitsTwoNamingTheOption) {
   const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), dir / "report", 2);
   EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
   EXPECT_THAT(run.err, HasSubstr("--report-grid"));
+}
+
+// Without --report-horizon the basin runs for the automatic horizon of `robocert basin --horizon
+// 0`. The classical PID's integral mode is slow: 8 time constants of it exceed the 4 s the
+// report used to simulate (which left most of its starts "still moving"), and the report states
+// the horizon it used, the one analysis::DefaultHorizon picks for the config.
+TEST(CertifyReport, DefaultBasinHorizonFollowsTheSlowestModeAndIsStated) {
+  const auto dir = testing::ScratchDirectory("certify_report_horizon");
+  const auto config = dir / "classical.yaml";
+  std::ofstream(config) << ReadFile(std::string(ROBOCERT_SOURCE_DIR) +
+                                    "/examples/meza-classical-pid.yaml")
+                        << "certify: {samples: 8, vdot_samples: 128, horizon: 20}\n";
+  const auto report = dir / "report";
+  const auto run = testing::RunCli("certify '" + config.string() + "' --report '" +
+                                   report.string() + "' --report-grid 3");
+  ASSERT_NE(run.exit_code, 2) << run.out << run.err;
+  ASSERT_NE(run.exit_code, 4) << run.out << run.err;
+
+  const analysis::Config loaded = analysis::LoadConfig(config.string());
+  const auto controller = controllers::MakeController(loaded.controller, loaded.robot);
+  analysis::SimulatorOptions simulation = loaded.simulation;
+  simulation.saturation = true;  // as the report's basin runs
+  const double used = analysis::DefaultHorizon(loaded.robot, *controller,
+                                               loaded.task.setpoints.front(), simulation);
+  EXPECT_GT(used, 4.0);  // s
+  EXPECT_LE(used, analysis::kMaxHorizon);
+  const std::string md = ReadFile(report / "report.md");
+  EXPECT_THAT(md, HasSubstr("saturation on, horizon " + reports::FormatNumber(used) +
+                            " s (automatic: from the loop's slowest mode)"));
+}
+
+// 0 is the automatic horizon; a negative one is bad input naming the option.
+TEST(CertifyReport, NegativeReportHorizonExitsTwoNamingTheOption) {
+  const auto dir = testing::ScratchDirectory("certify_report_badhorizon");
+  const auto run =
+      testing::RunCli("certify '" + testing::QuickMezaConfig(dir).string() + "' --report '" +
+                      (dir / "report").string() + "' --report-horizon -1");
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("--report-horizon"));
 }
 
 }  // namespace
