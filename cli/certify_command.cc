@@ -18,6 +18,7 @@
 #include "cli/arguments.h"
 #include "cli/bounds_options.h"
 #include "cli/commands.h"
+#include "controllers/joint_units.h"
 #include "controllers/yaml_values.h"
 #include "models/input_error.h"
 #include "proofs/certificate.h"
@@ -41,7 +42,24 @@ std::string MarginText(const proofs::Obligation& o) {
   return out.str();
 }
 
-void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
+// " 12.5" for a revolute joint's position [rad] in degrees, " 0.03 m" for a prismatic joint's
+// [m]: `units:` names angles only.
+std::string Position(const controllers::JointUnits& units, int i, double si) {
+  std::ostringstream out;
+  if (i >= units.size() || units.revolute(i))
+    out << " " << si * kDeg;
+  else
+    out << " " << si << " m";
+  return out.str();
+}
+
+// The unit after a list of Position: "(deg)", or "(deg; m for prismatic joints)".
+std::string PositionUnit(const controllers::JointUnits& units) {
+  return units.has_prismatic() ? "(deg; m for prismatic joints)" : "(deg)";
+}
+
+void PrintSummary(const proofs::Certificate& c, const controllers::JointUnits& units,
+                  std::ostream& out) {
   std::string verdict = proofs::ToString(c.verdict);
   for (char& ch : verdict) ch = static_cast<char>(std::toupper(ch));
   out << verdict << " for the loop: " << c.loop.Summary() << ": " << c.reason << "\n";
@@ -52,8 +70,9 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
     out << "  loop: " << o.id << " " << proofs::ToString(o.status) << " (" << o.statement << ")"
         << (o.message.empty() ? "" : ": " + o.message) << "\n";
   if (const auto& band = c.loop_check.steady_state_band) {
-    out << "rest band (deg):";
-    for (Eigen::Index i = 0; i < band->size(); ++i) out << " " << (*band)[i] * 180.0 / M_PI;
+    out << "rest band " << PositionUnit(units) << ":";
+    for (Eigen::Index i = 0; i < band->size(); ++i)
+      out << Position(units, static_cast<int>(i), (*band)[i]);
     out << "\n";
   }
   out << "theorem: " << c.theorem.theorem << "\n";
@@ -89,9 +108,12 @@ void PrintSummary(const proofs::Certificate& c, std::ostream& out) {
   }
   if (const auto& r = c.region; r && r->valid) {
     out << "region: V <= c = " << r->level << ", ball radius " << r->ball_radius
-        << ", initial error per joint (deg):";
-    for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i) out << " " << r->q_tilde_axis[i] * kDeg;
-    out << ", all joints at once " << r->q_tilde_cube * kDeg << " deg\n";
+        << ", initial error per joint " << PositionUnit(units) << ":";
+    for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i)
+      out << Position(units, static_cast<int>(i), r->q_tilde_axis[i]);
+    out << ", all joints at once " << r->q_tilde_cube * kDeg << " deg";
+    if (units.has_prismatic()) out << " (" << r->q_tilde_cube << " m on prismatic joints)";
+    out << "\n";
     out << "ball D: radius " << r->eta << " (set by " << r->eta_limited_by << "; η of (14) "
         << r->eta_theorem << "), inside the box of the bounds: "
         << (r->inside_bounds_box ? "yes" : "no") << "\n";
@@ -206,7 +228,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     const proofs::Certificate& certificate = run.certificate;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    PrintSummary(certificate, std::cout);
+    PrintSummary(certificate, controllers::JointUnits(controllers::AngleUnits::kDeg, config.robot),
+                 std::cout);
     if (bounds) std::cout << "bounds: " << reports::BoundsSourceText(source) << "\n";
     const reports::CertifyRecord record{reports::MakeProvenance(options->config), config, bounds,
                                         certificate, seconds, source};

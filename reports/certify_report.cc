@@ -24,6 +24,23 @@ std::string Upper(std::string s) {
 
 std::string Degrees(double rad) { return FormatNumber(rad * kDeg, 4); }
 
+// The factor from joint i's SI position to what the report prints: degrees on a revolute joint,
+// metres (1) on a prismatic one, since `units:` names angles only.
+double PositionScale(const models::RobotModel<double>& robot, Eigen::Index i) {
+  return robot.joints[i].type == models::JointType::kRevolute ? kDeg : 1.0;
+}
+
+// The unit of a column or list of positions scaled by PositionScale.
+std::string PositionUnit(const models::RobotModel<double>& robot) {
+  for (const auto& j : robot.joints)
+    if (j.type != models::JointType::kRevolute) return "deg or m";
+  return "deg";
+}
+
+std::string EffortUnit(const models::RobotModel<double>& robot) {
+  return PositionUnit(robot) == "deg" ? "N·m" : "N·m or N";
+}
+
 std::string JointLabel(const proofs::Obligation& o) {
   return o.joint >= 0 ? std::to_string(o.joint + 1) : "-";
 }
@@ -298,6 +315,7 @@ Section AlphaSection(const CertifyRecord& record, const GnuplotOptions& gnuplot)
 Section RegionSection(const CertifyRecord& record) {
   Section s{"Domain of attraction", {}};
   const proofs::Certificate& c = record.certificate;
+  const models::RobotModel<double>& robot = record.config.robot;
   if (const auto& m = c.theorem.meza)
     s.blocks.push_back(Paragraph{"η = " + FormatLower(m->eta) +
                                  " (every η below it satisfies (14); radius of the ball D in x = "
@@ -306,8 +324,10 @@ Section RegionSection(const CertifyRecord& record) {
   if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound) {
     std::string bound;
     for (Eigen::Index i = 0; i < p->steady_state_error_bound->size(); ++i)
-      bound += (i ? ", " : "") + FormatUpper((*p->steady_state_error_bound)[i] * kDeg, 4);
-    s.blocks.push_back(Paragraph{"Steady-state error bound |q̃_i| ≤ (" + bound + ") deg."});
+      bound += (i ? ", " : "") +
+               FormatUpper((*p->steady_state_error_bound)[i] * PositionScale(robot, i), 4);
+    s.blocks.push_back(
+        Paragraph{"Steady-state error bound |q̃_i| ≤ (" + bound + ") " + PositionUnit(robot) + "."});
   }
   const auto& r = c.region;
   if (!r || !r->valid) {
@@ -332,14 +352,22 @@ Section RegionSection(const CertifyRecord& record) {
       "), which lies inside the box of the bounds " + box + " rad or m: " +
       (r->inside_bounds_box ? "yes" : "no") + "." +
       (r->message.empty() ? "" : " " + r->message + ".")});
-  Table t{{"joint", "guaranteed initial error |q̃_i| [deg]", "|q̇_i| [rad/s]", "|ω_i| [rad·s]"}, {}};
+  Table t{{"joint", "guaranteed initial error |q̃_i| [" + PositionUnit(robot) + "]",
+           PositionUnit(robot) == "deg" ? "|q̇_i| [rad/s]" : "|q̇_i| [rad/s or m/s]",
+           PositionUnit(robot) == "deg" ? "|ω_i| [rad·s]" : "|ω_i| [rad·s or m·s]"},
+          {}};
   for (Eigen::Index i = 0; i < r->q_tilde_axis.size(); ++i)
-    t.rows.push_back({std::to_string(i + 1), FormatLower(r->q_tilde_axis[i] * kDeg, 4),
+    t.rows.push_back({std::to_string(i + 1),
+                      FormatLower(r->q_tilde_axis[i] * PositionScale(robot, i), 4),
                       i < r->qd_axis.size() ? FormatLower(r->qd_axis[i], 4) : "-",
                       i < r->omega_axis.size() ? FormatLower(r->omega_axis[i], 4) : "-"});
   s.blocks.push_back(t);
-  s.blocks.push_back(Paragraph{"All joints at once (the other states zero): |q̃_i| ≤ " +
-                               FormatLower(r->q_tilde_cube * kDeg, 4) + " deg for every i."});
+  s.blocks.push_back(
+      Paragraph{"All joints at once (the other states zero): |q̃_i| ≤ " +
+                FormatLower(r->q_tilde_cube * kDeg, 4) + " deg for every i" +
+                (PositionUnit(robot) == "deg"
+                     ? "."
+                     : " (" + FormatLower(r->q_tilde_cube, 4) + " m on the prismatic joints).")});
   return s;
 }
 
@@ -445,10 +473,10 @@ Section SliceSection(const CertifyRecord& record, const ReportOptions& options) 
   std::ostringstream setup;
   setup << "Empirical basin on the (q̃_1, q̃_2) plane around the first set-point (";
   for (Eigen::Index k = 0; k < basin.setpoint.size(); ++k)
-    setup << (k ? ", " : "") << Degrees(basin.setpoint[k]);
-  setup << ") deg: a " << basin_options.grid << " × " << basin_options.grid << " grid over ±"
-        << Degrees(basin_options.range) << " deg (cell " << Degrees(basin.cell)
-        << " deg), the other errors and all velocities zero, "
+    setup << (k ? ", " : "") << FormatNumber(basin.setpoint[k] * PositionScale(config.robot, k), 4);
+  setup << ") " << PositionUnit(config.robot) << ": a " << basin_options.grid << " × "
+        << basin_options.grid << " grid over ±" << Degrees(basin_options.range) << " deg (cell "
+        << Degrees(basin.cell) << " deg), the other errors and all velocities zero, "
         << (basin_options.controller_state ? "the controller state of ω(0) = 0"
                                            : "the controller's own initial state")
         << ", saturation on, horizon " << FormatNumber(basin.options.horizon) << " s"
@@ -507,17 +535,21 @@ Section SimulationSection(const CertifyRecord& record, const GnuplotOptions& gnu
   s.blocks.push_back(Figure{RenderPlot(PositionsPlot(trace), gnuplot)});
   s.blocks.push_back(Figure{RenderPlot(TorquesPlot(trace), gnuplot)});
   s.blocks.push_back(Figure{RenderPlot(ErrorPlot(trace), gnuplot)});
-  Table t{{"step", "joint", "q_d [deg]", "rise [s]", "settling [s]", "overshoot [%]",
-           "final error [deg]", "IAE [rad·s]", "RMS error [rad]", "max|τ| [N·m]",
-           "time in saturation [s]", "converged"},
+  const std::string unit = PositionUnit(config.robot);
+  const std::string si = unit == "deg" ? "rad" : "rad or m";
+  Table t{{"step", "joint", "q_d [" + unit + "]", "rise [s]", "settling [s]", "overshoot [%]",
+           "final error [" + unit + "]", "IAE [" + si + "·s]", "RMS error [" + si + "]",
+           "max|τ| [" + EffortUnit(config.robot) + "]", "time in saturation [s]", "converged"},
           {}};
-  for (const auto& m : metrics.steps)
-    t.rows.push_back({std::to_string(m.step), std::to_string(m.joint), Degrees(m.setpoint),
-                      OptionalNumber(m.rise_time), OptionalNumber(m.settling_time),
-                      OptionalNumber(m.overshoot), Degrees(m.steady_state_error),
-                      FormatNumber(m.iae, 4), FormatNumber(m.l2, 4),
-                      FormatNumber(m.max_abs_torque, 4), FormatNumber(m.time_in_saturation, 4),
-                      m.converged ? "yes" : "no"});
+  for (const auto& m : metrics.steps) {
+    const double scale = PositionScale(config.robot, m.joint);
+    t.rows.push_back({std::to_string(m.step), std::to_string(m.joint),
+                      FormatNumber(m.setpoint * scale, 4), OptionalNumber(m.rise_time),
+                      OptionalNumber(m.settling_time), OptionalNumber(m.overshoot),
+                      FormatNumber(m.steady_state_error * scale, 4), FormatNumber(m.iae, 4),
+                      FormatNumber(m.l2, 4), FormatNumber(m.max_abs_torque, 4),
+                      FormatNumber(m.time_in_saturation, 4), m.converged ? "yes" : "no"});
+  }
   s.blocks.push_back(t);
   s.blocks.push_back(Paragraph{"RMS error over the run " + FormatNumber(metrics.l2_norm, 4) +
                                " rad (metric definitions: docs/config.md, Metrics)."});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "controllers/joint_units.h"
 #include "reports/json_values.h"
 
 namespace robocert::reports {
@@ -29,28 +30,57 @@ nlohmann::json BoxJson(const models::JointBox& box) {
   return {{"lower", List(box.lower)}, {"upper", List(box.upper)}, {"unit", "rad or m"}};
 }
 
-nlohmann::json RegionJson(const proofs::MezaRegion& r) {
+// Per-joint positions [rad or m] under `name`: `name_deg` holds the revolute joints' values in
+// degrees and, on a robot with prismatic joints, `name_m` the prismatic joints' in metres; each
+// has null where the other type's joints are, so no array mixes units and a revolute robot's
+// record keeps its keys.
+void PutPositions(nlohmann::json& j, const std::string& name, const Eigen::VectorXd& si,
+                  const controllers::JointUnits& units) {
+  nlohmann::json deg = nlohmann::json::array(), m = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < si.size(); ++i) {
+    const bool revolute = i >= units.size() || units.revolute(static_cast<int>(i));
+    deg.push_back(revolute ? Number(si[i] * kDeg) : nlohmann::json(nullptr));
+    m.push_back(revolute ? nlohmann::json(nullptr) : Number(si[i]));
+  }
+  j[name + "_deg"] = deg;
+  if (units.has_prismatic()) j[name + "_m"] = m;
+}
+
+nlohmann::json RegionJson(const proofs::MezaRegion& r, const controllers::JointUnits& units) {
   nlohmann::json steps = nlohmann::json::array();
-  for (const auto& s : r.steps)
-    steps.push_back({{"setpoint_deg", List(s.setpoint * kDeg)},
-                     {"omega_shift", List(s.omega_shift)},
-                     {"zero_integral_start_covered", s.zero_integral_start_covered}});
-  return {{"level", r.level},
-          {"ball_radius", r.ball_radius},
-          {"eta", Number(r.eta)},
-          {"eta_theorem", Number(r.eta_theorem)},
-          {"eta_limited_by", r.eta_limited_by},
-          {"inside_bounds_box", r.inside_bounds_box},
-          {"box", BoxJson(r.box)},
-          {"note", r.message},
-          {"epsilon", Number(r.epsilon)},
-          {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
-          {"guaranteed_initial_error_deg",
-           {{"per_joint_axis", List(r.q_tilde_axis * kDeg)},
-            {"all_joints_at_once", r.q_tilde_cube * kDeg}}},
-          {"qd_axis", List(r.qd_axis)},
-          {"omega_axis", List(r.omega_axis)},
-          {"steps", steps}};
+  for (const auto& s : r.steps) {
+    nlohmann::json step = nlohmann::json::object();
+    PutPositions(step, "setpoint", s.setpoint, units);
+    step["omega_shift"] = List(s.omega_shift);
+    step["zero_integral_start_covered"] = s.zero_integral_start_covered;
+    steps.push_back(step);
+  }
+  // The cube |q̃_i| ≤ c holds for every joint at once: c rad on a revolute joint, c m on a
+  // prismatic one.
+  nlohmann::json guaranteed = nlohmann::json::object();
+  nlohmann::json axis = nlohmann::json::object();
+  PutPositions(axis, "per_joint_axis", r.q_tilde_axis, units);
+  guaranteed["per_joint_axis"] = axis["per_joint_axis_deg"];
+  guaranteed["all_joints_at_once"] = r.q_tilde_cube * kDeg;
+  nlohmann::json j = {
+      {"level", r.level},
+      {"ball_radius", r.ball_radius},
+      {"eta", Number(r.eta)},
+      {"eta_theorem", Number(r.eta_theorem)},
+      {"eta_limited_by", r.eta_limited_by},
+      {"inside_bounds_box", r.inside_bounds_box},
+      {"box", BoxJson(r.box)},
+      {"note", r.message},
+      {"epsilon", Number(r.epsilon)},
+      {"coordinates", "x = (q̃ [rad], q̇ [rad/s], ω [rad·s]), ω = α∫q̃ + q̃ − K'_il⁻¹ g(q_d)"},
+      {"guaranteed_initial_error_deg", guaranteed},
+      {"qd_axis", List(r.qd_axis)},
+      {"omega_axis", List(r.omega_axis)},
+      {"steps", steps}};
+  if (units.has_prismatic())
+    j["guaranteed_initial_error_m"] = {{"per_joint_axis", axis["per_joint_axis_m"]},
+                                       {"all_joints_at_once", r.q_tilde_cube}};
+  return j;
 }
 
 nlohmann::json FalsificationJson(const std::optional<proofs::FalsificationResult>& f) {
@@ -188,9 +218,10 @@ nlohmann::json ToJson(const CertifyRecord& record) {
     j["eta"] = Number(m->eta);
     j["epsilon"] = Number(m->epsilon);
   }
-  if (const auto& r = c.region; r && r->valid) j["region_of_attraction"] = RegionJson(*r);
+  const controllers::JointUnits units(controllers::AngleUnits::kDeg, record.config.robot);
+  if (const auto& r = c.region; r && r->valid) j["region_of_attraction"] = RegionJson(*r, units);
   if (const auto& p = c.theorem.pd; p && p->steady_state_error_bound)
-    j["steady_state_error_bound_deg"] = List(*p->steady_state_error_bound * kDeg);
+    PutPositions(j, "steady_state_error_bound", *p->steady_state_error_bound, units);
   j["falsification"] = FalsificationJson(c.falsification);
   j["loop"] = LoopJson(c.loop);
   nlohmann::json hypotheses = nlohmann::json::array(), necessary = nlohmann::json::array();
@@ -199,9 +230,13 @@ nlohmann::json ToJson(const CertifyRecord& record) {
   j["loop_hypotheses"] = hypotheses;
   j["loop_necessary_conditions"] = necessary;
   j["rest_band_deg"] = nullptr;
-  if (const auto& band = c.loop_check.steady_state_band)
-    j["rest_band_deg"] = {{"bound", List(*band * kDeg)},
+  if (const auto& band = c.loop_check.steady_state_band) {
+    nlohmann::json bound = nlohmann::json::object();
+    PutPositions(bound, "bound", *band, units);
+    j["rest_band_deg"] = {{"bound", bound["bound_deg"]},
                           {"statement", c.loop_check.band_statement}};
+    if (units.has_prismatic()) j["rest_band_m"] = {{"bound", bound["bound_m"]}};
+  }
   j["ideal_loop"] = nullptr;
   if (const auto& ideal = c.ideal_loop)
     j["ideal_loop"] = {{"verdict", proofs::ToString(ideal->verdict)}, {"reason", ideal->reason}};

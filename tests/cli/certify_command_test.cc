@@ -407,5 +407,75 @@ TEST(CertifyCommand, SampledLoopIsNamedOnTheFirstLineAndTheRecordKeepsTheIdealLo
   EXPECT_TRUE(found);
 }
 
+// tests/data/simlimits/lift-coulomb.yaml: the lift is prismatic, so its rest band is in metres,
+// f_c/k_p = 20 N / 1000 N/m = 0.02 m, beside the arm's 0.5 N·m / (0.5 N·m/deg) = 1°: the record
+// keeps `rest_band_deg` for the revolute joints (null for the lift) and adds `rest_band_m`;
+// stdout and the report print the lift in metres. A revolute robot's record has no `_m` keys.
+TEST(CertifyCommand, PrismaticJointsArePrintedAndRecordedInMetres) {
+  int code = -1;
+  std::string out;
+  std::filesystem::create_directories(kTemp);
+  const auto report = kTemp / "lift-report";
+  std::filesystem::remove_all(report);
+  const nlohmann::json r =
+      Certify(std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits/lift-coulomb.yaml", &code,
+              &out, "--report '" + report.string() + "' --report-grid 3 --report-horizon 2");
+  ASSERT_FALSE(r.is_null()) << out;
+  ASSERT_NE(code, 2) << out;
+  ASSERT_NE(code, 4) << out;
+  const auto& deg = r["rest_band_deg"]["bound"];
+  const auto& m = r["rest_band_m"]["bound"];
+  ASSERT_EQ(deg.size(), 2u) << r.dump(1);
+  ASSERT_EQ(m.size(), 2u) << r.dump(1);
+  EXPECT_TRUE(deg[0].is_null());
+  EXPECT_NEAR(deg[1].get<double>(), 1.0, 1e-6);  // deg
+  EXPECT_NEAR(m[0].get<double>(), 0.02, 1e-8);   // m
+  EXPECT_TRUE(m[1].is_null());
+  EXPECT_THAT(out, HasSubstr("rest band (deg; m for prismatic joints): 0.02 m 1\n"));
+  // The report's simulation table: the lift's set-point 0.1 m, the arm's 30°.
+  const std::string md = ReadFile(report / "report.md");
+  EXPECT_THAT(md, HasSubstr("| q_d [deg or m] |"));
+  EXPECT_THAT(md, HasSubstr("| 0 | 0 | 0.1 |"));
+  EXPECT_THAT(md, HasSubstr("| 0 | 1 | 30 |"));
+
+  const nlohmann::json revolute = Certify(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/loop-coulomb.yaml", &code, &out);
+  ASSERT_FALSE(revolute.is_null()) << out;
+  EXPECT_EQ(revolute["rest_band_deg"]["bound"].size(), 2u);
+  EXPECT_FALSE(revolute.contains("rest_band_m"));
+  EXPECT_THAT(out, HasSubstr("rest band (deg): "));
+}
+
+// tests/data/simlimits/lift-pid.yaml: a Meza region on the lift and the arm. The record's
+// region keeps `_deg` for the arm (null for the lift) and gives the lift in metres under `_m`;
+// stdout prints the lift's guaranteed initial error with its unit.
+TEST(CertifyCommand, PrismaticRegionIsRecordedAndPrintedInMetres) {
+  int code = -1;
+  std::string out;
+  const nlohmann::json r = Certify(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits/lift-pid.yaml", &code, &out);
+  ASSERT_FALSE(r.is_null()) << out;
+  ASSERT_EQ(code, 0) << out;
+  const auto& region = r["region_of_attraction"];
+  ASSERT_TRUE(region.is_object()) << out;
+  const auto& deg = region["guaranteed_initial_error_deg"]["per_joint_axis"];
+  const auto& m = region["guaranteed_initial_error_m"]["per_joint_axis"];
+  ASSERT_EQ(deg.size(), 2u);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_TRUE(deg[0].is_null());
+  EXPECT_GT(deg[1].get<double>(), 0.0);
+  EXPECT_GT(m[0].get<double>(), 0.0);
+  EXPECT_TRUE(m[1].is_null());
+  // The set-point as written: 0.2 m (not 11.46 "deg") and 30 deg.
+  const auto& step = region["steps"][0];
+  EXPECT_TRUE(step["setpoint_deg"][0].is_null());
+  EXPECT_NEAR(step["setpoint_deg"][1].get<double>(), 30.0, 1e-9);
+  EXPECT_DOUBLE_EQ(step["setpoint_m"][0].get<double>(), 0.2);
+  EXPECT_TRUE(step["setpoint_m"][1].is_null());
+  EXPECT_THAT(out, ::testing::ContainsRegex(
+                       "initial error per joint \\(deg; m for prismatic joints\\): [0-9.e-]+ m "
+                       "[0-9.e-]+, all joints at once [0-9.e-]+ deg \\([0-9.e-]+ m on prismatic"));
+}
+
 }  // namespace
 }  // namespace robocert
