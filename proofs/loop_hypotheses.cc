@@ -33,9 +33,7 @@ Obligation Hypothesis(std::string id, std::string statement, bool holds, bool de
   o.id = std::move(id);
   o.equation = "loop";
   o.statement = std::move(statement);
-  o.lhs = {holds ? 1.0 : 0.0, holds ? 1.0 : 0.0};
-  o.rhs = {0.5, 0.5};
-  o = Decide(o);
+  o = DecideHypothesis(o, holds);  // yes or no by construction: no sides, no margin
   o.decides = decides;
   if (!holds || !decides) o.message = std::move(message);
   return o;

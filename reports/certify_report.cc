@@ -266,11 +266,32 @@ Section BoundsSection(const CertifyRecord& record) {
   return s;
 }
 
+// The loop's hypotheses (the theorem's assumptions about the loop the config runs) and its
+// necessary conditions, as their own table: a hypothesis is yes or no, so it has no margin.
+void LoopHypothesesBlocks(const proofs::LoopCheck& check, std::vector<Block>& blocks) {
+  if (check.hypotheses.empty() && check.necessary.empty()) return;
+  blocks.push_back(Paragraph{
+      "The loop's hypotheses: what the theorem assumes about the loop the config runs (one "
+      "that fails rejects the certificate), and the loop's necessary conditions (one that fails "
+      "refutes the loop; holding, they are necessary, not sufficient)."});
+  Table t{{"name", "role", "margin", "status", "decides", "statement", "message"}, {}};
+  const auto add = [&](const proofs::Obligation& o, const std::string& role) {
+    const bool hypothesis = o.kind == proofs::Kind::kHypothesis;
+    t.rows.push_back({o.id, role, !hypothesis && proofs::HasMargin(o) ? FormatLower(o.margin) : "-",
+                      proofs::ToString(o.status), o.decides ? "yes" : "no", o.statement,
+                      o.message.empty() ? "-" : o.message});
+  };
+  for (const auto& o : check.hypotheses) add(o, "hypothesis");
+  for (const auto& o : check.necessary) add(o, "necessary condition");
+  blocks.push_back(t);
+}
+
 Section ObligationsSection(const CertifyRecord& record) {
   Section s{"Obligations", {}};
   const auto& obligations = record.certificate.theorem.obligations;
   if (obligations.empty()) {
     s.blocks.push_back(Paragraph{"No obligations were evaluated: " + record.certificate.reason});
+    LoopHypothesesBlocks(record.certificate.loop_check, s.blocks);
     return s;
   }
   s.blocks.push_back(Paragraph{
@@ -292,6 +313,7 @@ Section ObligationsSection(const CertifyRecord& record) {
                           (o.message.empty() ? "" : " — " + o.message)});
   }
   s.blocks.push_back(t);
+  LoopHypothesesBlocks(record.certificate.loop_check, s.blocks);
   return s;
 }
 

@@ -265,5 +265,55 @@ TEST(CertifyReport, NegativeReportHorizonExitsTwoNamingTheOption) {
   EXPECT_THAT(run.err, HasSubstr("--report-horizon"));
 }
 
+// The cells of the Markdown table row that starts with `first`; empty when there is none.
+std::vector<std::string> MarkdownRow(const std::string& md, const std::string& first) {
+  const auto at = md.find("\n| " + first + " |");
+  if (at == std::string::npos) return {};
+  const std::string line = md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+  std::vector<std::string> cells;
+  for (std::size_t from = 2, to; (to = line.find(" |", from)) != std::string::npos; from = to + 3)
+    cells.push_back(line.substr(from, to - from));
+  return cells;
+}
+
+// tests/data/certify/loop-sampled-fast.yaml: the continuous-time theorem holds, the sampled
+// loop's one-period map has spectral radius above 1. The Obligations section lists the loop's
+// hypotheses and necessary conditions as stdout and the JSON record do; a hypothesis has no margin.
+TEST(CertifyReport, ObligationsListTheLoopsHypothesesAndNecessaryConditions) {
+  const auto dir = testing::ScratchDirectory("certify_report_loop");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/loop-sampled-fast.yaml", report, 3);
+  ASSERT_EQ(run.exit_code, 1) << run.out << run.err;
+  const std::string md = ReadFile(report / "report.md");
+  const std::string html = ReadFile(report / "report.html");
+  // Columns: name, role, margin, status, decides, statement, message.
+  const auto radius = MarkdownRow(md, "loop.sampled_spectral_radius");
+  ASSERT_EQ(radius.size(), 7u) << md;
+  EXPECT_EQ(radius[1], "necessary condition");
+  EXPECT_EQ(radius[3], "fails");
+  const auto continuous = MarkdownRow(md, "loop.continuous_time");
+  ASSERT_EQ(continuous.size(), 7u) << md;
+  EXPECT_EQ(continuous[1], "hypothesis");
+  EXPECT_EQ(continuous[2], "-");
+  EXPECT_EQ(continuous[3], "fails");
+  // In the Obligations section, before the next one, in both renderings.
+  const auto obligations = md.find("## Obligations"), alpha = md.find("## α interval");
+  const auto row = md.find("| loop.sampled_spectral_radius |");
+  EXPECT_LT(obligations, row);
+  EXPECT_LT(row, alpha);
+  EXPECT_THAT(html, HasSubstr("<td>loop.sampled_spectral_radius</td>"));
+  // The record agrees: a loop hypothesis is of kind hypothesis, without sides or margin.
+  const auto record = nlohmann::json::parse(ReadFile(report / "record.json"));
+  int hypotheses = 0;
+  for (const auto& o : record["loop_hypotheses"]) {
+    EXPECT_EQ(o["kind"], "hypothesis") << o["name"];
+    EXPECT_TRUE(o["margin"].is_null()) << o["name"];
+    ++hypotheses;
+  }
+  EXPECT_GE(hypotheses, 4);  // Coulomb, viscous, velocity, continuous time
+  EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace robocert
