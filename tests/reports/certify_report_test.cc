@@ -11,6 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "analysis/basin.h"
+#include "analysis/config.h"
+#include "controllers/controller_config.h"
+#include "reports/number_format.h"
 #include "tests/reports/report_support.h"
 
 namespace robocert {
@@ -220,6 +224,95 @@ TEST(CertifyReport, BadReportGridExitsTwoNamingTheOption) {
   const auto run = testing::CertifyWithReport(testing::QuickMezaConfig(dir), dir / "report", 2);
   EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
   EXPECT_THAT(run.err, HasSubstr("--report-grid"));
+}
+
+// Without --report-horizon the basin runs for the automatic horizon of `robocert basin --horizon
+// 0`. The classical PID's integral mode is slow: 8 time constants of it exceed the 4 s the
+// report used to simulate (which left most of its starts "still moving"), and the report states
+// the horizon it used, the one analysis::DefaultHorizon picks for the config.
+TEST(CertifyReport, DefaultBasinHorizonFollowsTheSlowestModeAndIsStated) {
+  const auto dir = testing::ScratchDirectory("certify_report_horizon");
+  const auto config = dir / "classical.yaml";
+  std::ofstream(config) << ReadFile(std::string(ROBOCERT_SOURCE_DIR) +
+                                    "/examples/meza-classical-pid.yaml")
+                        << "certify: {samples: 8, vdot_samples: 128, horizon: 20}\n";
+  const auto report = dir / "report";
+  const auto run = testing::RunCli("certify '" + config.string() + "' --report '" +
+                                   report.string() + "' --report-grid 3");
+  ASSERT_NE(run.exit_code, 2) << run.out << run.err;
+  ASSERT_NE(run.exit_code, 4) << run.out << run.err;
+
+  const analysis::Config loaded = analysis::LoadConfig(config.string());
+  const auto controller = controllers::MakeController(loaded.controller, loaded.robot);
+  analysis::SimulatorOptions simulation = loaded.simulation;
+  simulation.saturation = true;  // as the report's basin runs
+  const double used = analysis::DefaultHorizon(loaded.robot, *controller,
+                                               loaded.task.setpoints.front(), simulation);
+  EXPECT_GT(used, 4.0);  // s
+  EXPECT_LE(used, analysis::kMaxHorizon);
+  const std::string md = ReadFile(report / "report.md");
+  EXPECT_THAT(md, HasSubstr("saturation on, horizon " + reports::FormatNumber(used) +
+                            " s (automatic: from the loop's slowest mode)"));
+}
+
+// 0 is the automatic horizon; a negative one is bad input naming the option.
+TEST(CertifyReport, NegativeReportHorizonExitsTwoNamingTheOption) {
+  const auto dir = testing::ScratchDirectory("certify_report_badhorizon");
+  const auto run =
+      testing::RunCli("certify '" + testing::QuickMezaConfig(dir).string() + "' --report '" +
+                      (dir / "report").string() + "' --report-horizon -1");
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("--report-horizon"));
+}
+
+// The cells of the Markdown table row that starts with `first`; empty when there is none.
+std::vector<std::string> MarkdownRow(const std::string& md, const std::string& first) {
+  const auto at = md.find("\n| " + first + " |");
+  if (at == std::string::npos) return {};
+  const std::string line = md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+  std::vector<std::string> cells;
+  for (std::size_t from = 2, to; (to = line.find(" |", from)) != std::string::npos; from = to + 3)
+    cells.push_back(line.substr(from, to - from));
+  return cells;
+}
+
+// tests/data/certify/loop-sampled-fast.yaml: the continuous-time theorem holds, the sampled
+// loop's one-period map has spectral radius above 1. The Obligations section lists the loop's
+// hypotheses and necessary conditions as stdout and the JSON record do; a hypothesis has no margin.
+TEST(CertifyReport, ObligationsListTheLoopsHypothesesAndNecessaryConditions) {
+  const auto dir = testing::ScratchDirectory("certify_report_loop");
+  const auto report = dir / "report";
+  const auto run = testing::CertifyWithReport(
+      std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/loop-sampled-fast.yaml", report, 3);
+  ASSERT_EQ(run.exit_code, 1) << run.out << run.err;
+  const std::string md = ReadFile(report / "report.md");
+  const std::string html = ReadFile(report / "report.html");
+  // Columns: name, role, margin, status, decides, statement, message.
+  const auto radius = MarkdownRow(md, "loop.sampled_spectral_radius");
+  ASSERT_EQ(radius.size(), 7u) << md;
+  EXPECT_EQ(radius[1], "necessary condition");
+  EXPECT_EQ(radius[3], "fails");
+  const auto continuous = MarkdownRow(md, "loop.continuous_time");
+  ASSERT_EQ(continuous.size(), 7u) << md;
+  EXPECT_EQ(continuous[1], "hypothesis");
+  EXPECT_EQ(continuous[2], "-");
+  EXPECT_EQ(continuous[3], "fails");
+  // In the Obligations section, before the next one, in both renderings.
+  const auto obligations = md.find("## Obligations"), alpha = md.find("## α interval");
+  const auto row = md.find("| loop.sampled_spectral_radius |");
+  EXPECT_LT(obligations, row);
+  EXPECT_LT(row, alpha);
+  EXPECT_THAT(html, HasSubstr("<td>loop.sampled_spectral_radius</td>"));
+  // The record agrees: a loop hypothesis is of kind hypothesis, without sides or margin.
+  const auto record = nlohmann::json::parse(ReadFile(report / "record.json"));
+  int hypotheses = 0;
+  for (const auto& o : record["loop_hypotheses"]) {
+    EXPECT_EQ(o["kind"], "hypothesis") << o["name"];
+    EXPECT_TRUE(o["margin"].is_null()) << o["name"];
+    ++hypotheses;
+  }
+  EXPECT_GE(hypotheses, 4);  // Coulomb, viscous, velocity, continuous time
+  EXPECT_EQ(testing::Xmllint("", report / "report.html").exit_code, 0);
 }
 
 }  // namespace
