@@ -224,12 +224,13 @@ bool MaySaturate(const analysis::Config& config, const ControllerTheorem& theore
 }
 
 // The PD family's global result is the unsaturated loop's; on a saturated loop whose law may
-// saturate, the regions free of saturation are what holds for it, said beside the verdict.
+// saturate, the regions free of saturation are what a certificate holds for it, said beside the
+// verdict.
 void AddSaturatedRegions(const analysis::Config& config, const analysis::JointSpaceBounds& bounds,
                          Certificate& certificate) {
   const ControllerTheorem& theorem = certificate.theorem;
-  if (theorem.kind != TheoremKind::kPdFamily || theorem.status != Status::kHolds ||
-      !MaySaturate(config, theorem))
+  if (certificate.verdict != Verdict::kCertified || theorem.kind != TheoremKind::kPdFamily ||
+      theorem.status != Status::kHolds || !MaySaturate(config, theorem))
     return;
   for (int step = 0; step < static_cast<int>(config.task.setpoints.size()); ++step)
     certificate.saturated_regions.push_back(PdSaturatedRegion(certificate, config, bounds, step));

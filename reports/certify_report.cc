@@ -565,7 +565,7 @@ Section SimulationSection(const CertifyRecord& record, const GnuplotOptions& gnu
           {}};
   for (const auto& m : metrics.steps) {
     const double scale = PositionScale(config.robot, m.joint);
-    t.rows.push_back({std::to_string(m.step), std::to_string(m.joint),
+    t.rows.push_back({std::to_string(m.step + 1), std::to_string(m.joint + 1),
                       FormatNumber(m.setpoint * scale, 4), OptionalNumber(m.rise_time),
                       OptionalNumber(m.settling_time), OptionalNumber(m.overshoot),
                       FormatNumber(m.steady_state_error * scale, 4), FormatNumber(m.iae, 4),

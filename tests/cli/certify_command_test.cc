@@ -435,8 +435,8 @@ TEST(CertifyCommand, PrismaticJointsArePrintedAndRecordedInMetres) {
   // The report's simulation table: the lift's set-point 0.1 m, the arm's 30°.
   const std::string md = ReadFile(report / "report.md");
   EXPECT_THAT(md, HasSubstr("| q_d [deg or m] |"));
-  EXPECT_THAT(md, HasSubstr("| 0 | 0 | 0.1 |"));
-  EXPECT_THAT(md, HasSubstr("| 0 | 1 | 30 |"));
+  EXPECT_THAT(md, HasSubstr("| 1 | 1 | 0.1 |"));
+  EXPECT_THAT(md, HasSubstr("| 1 | 2 | 30 |"));
 
   const nlohmann::json revolute = Certify(
       std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/certify/loop-coulomb.yaml", &code, &out);
