@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "controllers/model_estimate.h"
 #include "models/reachable_box.h"
 #include "proofs/certified_slice.h"
 #include "proofs/equilibrium_torque.h"
@@ -60,8 +61,10 @@ ControllerTheorem Theorem(const analysis::Config& config, const analysis::JointS
   options.plant = plant;
   ControllerTheorem theorem = CheckControllerTheorem(config.controller, config.robot, bounds, options);
   if (theorem.kind == TheoremKind::kNone) return theorem;
-  for (Obligation& o :
-       EquilibriumTorqueObligations(theorem, config.robot, config.task.setpoints, bounds))
+  // At rest the plant needs its own gravity torque, whatever the controller's model is.
+  const models::RobotModel<double> plant_robot = controllers::ChangedModel(config.robot, plant);
+  for (Obligation& o : EquilibriumTorqueObligations(theorem, plant_robot, config.task.setpoints,
+                                                    bounds, plant.IsIdentity()))
     theorem.obligations.push_back(std::move(o));
   theorem.status = Combine(theorem.obligations);
   return theorem;

@@ -55,12 +55,13 @@ std::vector<Range> GravityMagnitude(const models::RobotModel<Interval>& robot,
 std::vector<Obligation> EquilibriumTorqueObligations(const ControllerTheorem& theorem,
                                                      const models::RobotModel<double>& robot,
                                                      const std::vector<Eigen::VectorXd>& setpoints,
-                                                     const analysis::JointSpaceBounds& bounds) {
+                                                     const analysis::JointSpaceBounds& bounds,
+                                                     bool bounds_of_robot) {
   std::vector<Obligation> out;
   if (theorem.kind == TheoremKind::kNone) return out;
   const int n = robot.dof();
   const std::optional<Eigen::VectorXd> radius = EquilibriumRadius(theorem, n);
-  const bool every_position = models::CoversEveryPosition(robot, bounds.box);
+  const bool every_position = bounds_of_robot && models::CoversEveryPosition(robot, bounds.box);
   // rhs_i encloses max over the set-points of |g_i(q*)|; worst_i is the step of its upper end.
   std::vector<Range> rhs(n, Range{0.0, 0.0});
   std::vector<int> worst(n, 0);

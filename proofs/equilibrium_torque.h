@@ -19,11 +19,14 @@
 namespace robocert::proofs {
 
 /// The obligations "equilibrium.torque_within_limits", one per joint, for `theorem` (Meza or
-/// PD family; none for kNone) on `robot` at `setpoints`. `bounds` supplies max_q |g_i| when the
-/// equilibrium of a PD law is not located; they count only when they hold at every position.
+/// PD family; none for kNone) on the plant `robot` at `setpoints`. `bounds` supplies max_q |g_i|
+/// when the equilibrium of a PD law is not located; they count only when they hold at every
+/// position and are bounds of this `robot` (`bounds_of_robot`: false for a plant that differs
+/// from the model the bounds were computed for).
 std::vector<Obligation> EquilibriumTorqueObligations(const ControllerTheorem& theorem,
                                                      const models::RobotModel<double>& robot,
                                                      const std::vector<Eigen::VectorXd>& setpoints,
-                                                     const analysis::JointSpaceBounds& bounds);
+                                                     const analysis::JointSpaceBounds& bounds,
+                                                     bool bounds_of_robot = true);
 
 }  // namespace robocert::proofs

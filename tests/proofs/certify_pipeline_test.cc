@@ -126,6 +126,21 @@ TEST(CertifyPipeline, PendulumThatTheActuatorCannotHoldIsRejected) {
   EXPECT_THAT(run.certificate.reason, HasSubstr("equilibrium.torque_within_limits"));
 }
 
+// The plant, not the controller's model, must be held: a pendulum five times heavier than the
+// model (ĝ built for it, so the compensation is exact) needs 5 · 4.905 N·m at 90°, above its
+// 20 N·m; the nominal model's 4.905 N·m would pass. The ideal loop (plant = model) is held.
+TEST(CertifyPipeline, ThePlantsEquilibriumTorqueDecides) {
+  const analysis::Config config = Load("pd-gravity-heavier-plant.yaml");
+  const Certification run = CertifyWithCache(config);
+  EXPECT_EQ(run.certificate.verdict, Verdict::kRejected) << run.certificate.reason;
+  const Obligation* hold = Find(run.certificate, "equilibrium.torque_within_limits", 0);
+  ASSERT_NE(hold, nullptr);
+  EXPECT_EQ(hold->status, Status::kFails);
+  EXPECT_NEAR(hold->rhs.lower, 5 * 4.905, 1e-9);
+  EXPECT_GE(hold->rhs.upper, 5 * 4.905);
+  ASSERT_TRUE(run.certificate.ideal_loop.has_value());
+}
+
 TEST(CertifyPipeline, ExampleSetPointsAreWithinTheirActuators) {
   const analysis::Config config = analysis::LoadConfig("examples/meza-classical-pid.yaml");
   const Certification run = CertifyWithCache(config);
