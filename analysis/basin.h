@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The empirical basin of attraction on a slice (issue 6): a grid of initial position errors on
+/// The empirical basin of attraction on a slice: a grid of initial position errors on
 /// the (q̃_i, q̃_j) plane, the other errors and every velocity zero, each simulated in closed loop
 /// and classified converged or not; the converged region as polygons (analysis/basin_polygon.h)
 /// and its area; and, when a certified sublevel set is given as a predicate, how much of the
@@ -104,7 +104,7 @@ BasinResult ComputeBasin(const models::RobotModel<double>& robot,
                          const controllers::Controller& controller, const Eigen::VectorXd& q_d,
                          const SimulatorOptions& simulation, const BasinOptions& options);
 
-/// "Is (q̃_i, q̃_j) [rad] inside the certified sublevel set's slice?" (issue 5 provides it).
+/// "Is (q̃_i, q̃_j) [rad] inside the certified sublevel set's slice?".
 using SlicePredicate = std::function<bool(double q_tilde_i, double q_tilde_j)>;
 
 /// The certified slice sampled on the basin's grid, beside the empirical region.

@@ -2,7 +2,7 @@
 /// @file
 /// The constants the stability conditions need, as enclosures of extremes over a joint box:
 /// Meza et al. (10)–(14) use Σ_j max|∂g_i/∂q_j|, Σ_j max|M_ij| and k_c; λ_min, λ_max of M and
-/// k_g appear in the Reyes family; max|g_i| checks torque limits. Issue 3.
+/// k_g appear in the Reyes family; max|g_i| checks torque limits.
 
 #include <functional>
 #include <string>

@@ -1,4 +1,4 @@
-/// Joint-space bounds (issue 3): all bounds for cicese-2dof (goal < 50 ms) and for iiwa14 at
+/// Joint-space bounds: all bounds for cicese-2dof (goal < 50 ms) and for iiwa14 at
 /// rel-gap 1e-3 (goal < 60 s on 2 cores), each beside a grid search in the same run.
 ///
 /// Counters: `<q>_lower`, `<q>_upper` the enclosure; `<q>_grid` the best value of a grid of

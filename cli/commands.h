@@ -19,13 +19,13 @@ enum ExitCode : int {
 
 void AddModelCommand(CLI::App& app, int* exit_code);
 void AddDynamicsCommand(CLI::App& app, int* exit_code);
-/// `robocert bounds ROBOT`: enclosures of the joint-space constants (issue 3); exit 3 when the
+/// `robocert bounds ROBOT`: enclosures of the joint-space constants; exit 3 when the
 /// time limit stopped a search before its gap target.
 void AddBoundsCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
-/// `robocert basin CONFIG --slice I,J`: the empirical basin of attraction on a slice (issue 6).
+/// `robocert basin CONFIG --slice I,J`: the empirical basin of attraction on a slice.
 void AddBasinCommand(CLI::App& app, int* exit_code);
-/// `robocert certify CONFIG`: exit 0 certified, 1 rejected or refuted, 3 inconclusive (issue 5).
+/// `robocert certify CONFIG`: exit 0 certified, 1 rejected or refuted, 3 inconclusive.
 void AddCertifyCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

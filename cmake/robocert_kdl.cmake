@@ -1,7 +1,8 @@
 # KDL as an independent oracle (tests) and baseline (bench): Debian's orocos-kdl and kdl_parser.
 # kdl_parser's CMake config pulls in ROS 2's ament and pluginlib and fails outside a ROS
 # workspace, so its library and header are found directly. KDL was built for SSE2: code that
-# includes its headers gets Eigen's matching alignment flags (../shared/PITFALLS.md).
+# includes its headers gets Eigen's matching alignment flags, or Eigen objects crossing into the
+# library crash on misaligned allocation.
 function(robocert_link_kdl target)
   find_package(orocos_kdl REQUIRED)
   find_library(ROBOCERT_KDL_PARSER_LIBRARY kdl_parser REQUIRED)

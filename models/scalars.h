@@ -10,7 +10,7 @@
 ///
 /// Interval arithmetic here assumes the FPU rounds upward (Boost's `rounded_arith_opp`, which
 /// obtains downward rounding by negation). Setting the mode once for a whole computation is
-/// 6–10× faster than saving and restoring it per operation (measured, ../shared/PITFALLS.md), so
+/// several times faster than saving and restoring it per operation, so
 /// every interval computation must run inside an `UpwardRounding` scope. Debug builds check it.
 /// The project is compiled with `-frounding-math` so the compiler honours the dynamic mode.
 

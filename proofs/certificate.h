@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The certification pipeline of `robocert certify` (issue 5): the theorem for the controller,
+/// The certification pipeline of `robocert certify`: the theorem for the controller,
 /// its obligations, the domain of attraction and the falsification, combined into one verdict.
 
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The certified region on the basin's slice (issue 6): for a Certificate, the predicate "is the
+/// The certified region on the basin's slice: for a Certificate, the predicate "is the
 /// start (q̃_i, q̃_j) [rad], every other joint error and every velocity zero, inside the set the
 /// theorem guarantees to converge?", for analysis::CompareWithCertified, with what a plot needs.
 ///

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Which stability theorem covers a config's controller, and its obligations evaluated on the
-/// joint-space bounds of the robot (issue 5). The PD family's gravity compensation is checked
+/// joint-space bounds of the robot. The PD family's gravity compensation is checked
 /// against the plant of TheoremOptions::plant; the other loop hypotheses (friction, velocity
 /// estimation, sampling) are in proofs/loop_hypotheses.h.
 ///

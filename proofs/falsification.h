@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Trying to break a certificate (issue 5): the papers' proofs and our code can both be wrong.
+/// Trying to break a certificate: the papers' proofs and our code can both be wrong.
 /// Initial states sampled in the certified region are simulated in closed loop (analysis::Simulate)
 /// and must converge; and V̇ is searched for a positive value where the theorem says V̇ ≤ 0. The
 /// loop simulated is the config's (FalsificationOptions::loop: its sampling, velocity estimator,

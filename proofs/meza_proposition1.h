@@ -5,7 +5,7 @@
 /// makes the origin of (7) locally asymptotically stable when Assumptions 1 and 2 and conditions
 /// (10), (11), (12) and (14) hold. Constant-gain PID is the case k_l = k_u.
 ///
-/// Reading of (11) (../shared/papers/NOTES.md, item 1): the paper's lower side of α is
+/// Reading of (11), an erratum of the paper: its lower side of α is
 /// k_il,i / (k_pl,i − Σ_j max|∂g_i/∂q_j|), but K'_p = K_p − K_i(ω)/α > 0 on every state needs
 /// the largest integral gain, k_iu,i. Both are evaluated; the sound one (k_iu) decides and the
 /// literal one is reported beside it.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The report of a certify run that a person reads (issue 6): the verdict and why, the robot,
+/// The report of a certify run that a person reads: the verdict and why, the robot,
 /// the gains, the bounds, the obligations, α, the domain of attraction and its slice beside the
 /// empirical basin, a simulation of the config's task, the falsification and how to reproduce
 /// it, as a Document (reports/document.h) rendered to HTML and Markdown.

@@ -123,7 +123,7 @@ TEST(JointSpaceBounds, CiceseEnclosesTheClosedFormsWithinGap1e4) {
     ASSERT_LE(cf.Lambda(c, 1.0), cf.Lambda(c + 1e-3, 1.0));
     ASSERT_GE(cf.Lambda(c, -1.0), cf.Lambda(c + 1e-3, -1.0));
   }
-  EXPECT_NEAR(cf.a + 2 * cf.b, 42.12, 5e-3);  // issue 3, printed to 4 digits
+  EXPECT_NEAR(cf.a + 2 * cf.b, 42.12, 5e-3);  // reference value known to 4 digits
   EXPECT_NEAR(2 * cf.b, 3.654, 5e-4);
   EXPECT_NEAR(cf.alpha + cf.gamma + 3 * cf.beta, 2.705, 5e-4);
   EXPECT_NEAR(2 * cf.gamma + cf.beta, 0.2877, 5e-5);

@@ -35,7 +35,7 @@ TEST(BasinCommand, SmallGridAsJson) {
   EXPECT_NEAR(area, j["converged_area"].get<double>(), 1e-12);
 }
 
-// Issue 6: a certificate that claims more than simulation shows is a bug. The Meza example's
+// A certificate that claims more than simulation shows is a bug. The Meza example's
 // certified slice (radii 0.025° and 0.070° at ω(0) = 0, so the basin starts there too) on a
 // grid of ±0.08° with 0.02° cells (17 certified points), 12 s of the config's 1 kHz sampled
 // loop (RK4, one step per period) under saturation, and a band of 0.01°: every certified point

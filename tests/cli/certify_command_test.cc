@@ -1,4 +1,4 @@
-// `robocert certify` end to end (issue 5): verdicts, exit codes, the JSON record and JUnit.
+// `robocert certify` end to end: verdicts, exit codes, the JSON record and JUnit.
 // The configs are in tests/data/certify/ (each says what it is built to violate).
 
 #include <gmock/gmock.h>

@@ -67,8 +67,8 @@ TEST(CiceseArm, GenericAlgorithmsEqualTheClosedFormOnRandomStates) {
 
 TEST(CiceseArm, GravityCoefficientsMatchThePapers) {
   // Meza et al. and Reyes et al. print g1 = 38.46 sin q1 + 1.82 sin(q1+q2), g2 = 1.82 sin(q1+q2);
-  // issue 2 gives 38.47 and 1.827 (rounded). At q = (π/2, 0) and (0, π/2) the coefficients
-  // appear alone.
+  // the exact products of the published masses and lengths round to 38.47 and 1.827. At
+  // q = (π/2, 0) and (0, π/2) the coefficients appear alone.
   const RobotModel<double> robot = CiceseArm();
   const Eigen::VectorXd g_a = Gravity(robot, Vec(M_PI / 2, -M_PI / 2));
   const Eigen::VectorXd g_b = Gravity(robot, Vec(0.0, M_PI / 2));

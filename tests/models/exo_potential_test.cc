@@ -1,5 +1,5 @@
 // The UCSC exoskeleton model (data/robots/ucsc-exo-7dof.yaml) against the potential energy that
-// Li & Yu print in Section III (../shared/papers/li-yu-systematic-pid-tuning.md):
+// Li & Yu print in Section III of their paper:
 //
 //   U = m1 g l1 s1 + m2 g (l1 s1 + c2 l2 s1) + m3 g a3 s1 s2
 //       + m4 g [a4 c4 (c1 s3 + c2 c3 s1) + a4 s4 (c1 c3 − c2 s1 s3) + a3 s1 s2].

@@ -1,4 +1,4 @@
-// `robocert certify CONFIG --report DIR` (issue 6): the Meza example's report has every section
+// `robocert certify CONFIG --report DIR`: the Meza example's report has every section
 // in the issue's order, its HTML parses as XML (it is written as XHTML), every SVG is valid XML,
 // the Markdown opens with the verdict, and the failure paths (no gnuplot, unwritable DIR).
 
@@ -25,7 +25,7 @@ using ::testing::HasSubstr;
 using testing::ReadFile;
 using ::testing::StartsWith;
 
-// The section titles in the order issue 6 lists the content.
+// The section titles in the order docs/report.md lists them.
 const std::vector<std::string> kSections = {"Verdict",
                                             "Robot",
                                             "Controller and gains",

@@ -1,4 +1,4 @@
-// The certify report renders in a real browser (issue 6): headless Chromium (Debian package
+// The certify report renders in a real browser: headless Chromium (Debian package
 // `chromium`) opens report.html; the screenshot must not be blank and the page must log nothing
 // to the console. Runs in CI (scripts/setup.sh installs chromium); when chromium is missing the
 // test fails naming the package, unless ROBOCERT_SKIP_BROWSER_TEST=1.
