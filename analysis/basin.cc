@@ -6,12 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 
 #include "analysis/plant_dynamics.h"
 #include "analysis/started_controller.h"
@@ -82,9 +81,9 @@ double DefaultHorizon(const models::RobotModel<double>& robot,
     Eigen::VectorXd up = x, down = x;
     up[k] += h;
     down[k] -= h;
-    return Eigen::VectorXd((ClosedLoop(plant, controller, q_d, up) -
-                            ClosedLoop(plant, controller, q_d, down)) /
-                           (2.0 * h));
+    return Eigen::VectorXd(
+        (ClosedLoop(plant, controller, q_d, up) - ClosedLoop(plant, controller, q_d, down)) /
+        (2.0 * h));
   };
   Eigen::MatrixXd A(2 * n + m, 2 * n + m);
   try {

@@ -78,7 +78,7 @@ struct BasinResult {
   std::vector<char> converged;     ///< per point, 1 when converged
   /// Per point, 1 when the run diverged, hit the step limit or left the joint limits.
   std::vector<char> failed;
-  std::vector<char> outside;       ///< per point, 1 when its start is outside the joint limits
+  std::vector<char> outside;  ///< per point, 1 when its start is outside the joint limits
   int outside_count{0};
   std::vector<double> final_error;     ///< max_k |q̃_k(horizon)| [rad]; +inf on failure
   std::vector<double> final_velocity;  ///< max_k |q̇_k(horizon)| [rad/s]; +inf on failure

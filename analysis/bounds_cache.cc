@@ -1,7 +1,5 @@
 #include "analysis/bounds_cache.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <unistd.h>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>

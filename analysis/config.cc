@@ -90,8 +90,7 @@ models::RobotModel<double> ReadRobot(const YamlField& field, const std::string& 
 }
 
 // "-170 .. 170 deg" for joint i's limits in the config's units.
-std::string LimitText(const models::Joint<double>& joint, const controllers::JointUnits& u,
-                      int i) {
+std::string LimitText(const models::Joint<double>& joint, const controllers::JointUnits& u, int i) {
   std::ostringstream out;
   out << joint.position_lower / u.si_per(i) << " .. " << joint.position_upper / u.si_per(i) << " "
       << u.position(i);
@@ -115,8 +114,7 @@ void CheckWithinLimits(const YamlField& field, const models::RobotModel<double>&
 // in SI, each within its joint's limits.
 Eigen::VectorXd Positions(const YamlField& field, const models::RobotModel<double>& robot,
                           const controllers::JointUnits& u) {
-  const Eigen::VectorXd written =
-      ReadVector(field, u.size(), u.Describe("joint positions in {p}"));
+  const Eigen::VectorXd written = ReadVector(field, u.size(), u.Describe("joint positions in {p}"));
   const Eigen::VectorXd q = u.ToSi(written);
   const std::vector<YamlField> elements = field.Elements();
   for (int i = 0; i < u.size(); ++i) CheckWithinLimits(elements[i], robot, u, i, q[i], written[i]);
@@ -154,8 +152,7 @@ Task ReadTask(const YamlField& s, const models::RobotModel<double>& robot,
     const int joint = static_cast<int>(
         controllers::ReadInteger(step.Required("joint"), 0, n - 1, "a joint index from 0"));
     const YamlField amplitude_field = step.Required("amplitude");
-    const double amplitude =
-        amplitude_field.Number("a step amplitude in " + u.position(joint));
+    const double amplitude = amplitude_field.Number("a step amplitude in " + u.position(joint));
     Eigen::VectorXd base = q0;
     if (auto b = step.Optional("base")) base = Positions(*b, robot, u);
     const double stepped = base[joint] + amplitude * u.si_per(joint);

@@ -20,7 +20,8 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 // The law's outputs at one input: τ and ż stacked.
-VectorXd Outputs(const controllers::Controller& controller, const controllers::ControllerInput& in) {
+VectorXd Outputs(const controllers::Controller& controller,
+                 const controllers::ControllerInput& in) {
   const int n = controller.dof(), m = controller.state_size();
   VectorXd out(n + m);
   controller.TorqueInto(in, out.head(n));

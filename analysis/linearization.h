@@ -27,7 +27,7 @@ struct LoopLinearization {
   /// uncoupled_states), then the estimator's (the filter state x_f, or q_{k−1} for the backward
   /// difference), each about its equilibrium value.
   Eigen::MatrixXd matrix;
-  bool sampled{false};   ///< true: x_{k+1} = matrix · x_k; false: ẋ = matrix · x
+  bool sampled{false};  ///< true: x_{k+1} = matrix · x_k; false: ẋ = matrix · x
   /// Controller states left out: neither τ nor ż depends on them at the rest state, so they
   /// integrate the loop's signals without feeding back (eigenvalue 0 or 1 regardless).
   int uncoupled_states{0};
@@ -39,7 +39,8 @@ struct LoopLinearization {
 };
 
 /// Linearises the loop `options` describes (its plant, friction, velocity estimator and
-/// control period) about its rest state for the set-point `q_d`. @throws std::invalid_argument for invalid options.
+/// control period) about its rest state for the set-point `q_d`. @throws std::invalid_argument for
+/// invalid options.
 LoopLinearization LinearizeLoop(const models::RobotModel<double>& robot,
                                 const controllers::Controller& controller,
                                 const SimulatorOptions& options, const Eigen::VectorXd& q_d);

@@ -107,8 +107,8 @@ class Loop {
   void Evaluate(const double* x, double t) {
     if (++evaluations_ > evaluation_budget_) {
       std::ostringstream reason;
-      reason << "step limit: " << steps() << " integrator steps" << At(t)
-             << ", the most a run of " << task_.duration << " s may take "
+      reason << "step limit: " << steps() << " integrator steps" << At(t) << ", the most a run of "
+             << task_.duration << " s may take "
              << "(simulation.max_steps_per_second = " << options_.max_steps_per_second << ")";
       throw Stopped{reason.str()};
     }
@@ -398,8 +398,8 @@ void SimulateContinuous(Loop& loop, SimulationTrace& trace, int& recorded) {
   const auto integrate = [&](std::size_t first, std::size_t last, std::vector<double>& times) {
     const auto begin = times.begin() + first, end = times.begin() + last + 1;
     if (options.integrator == Integrator::kRk4) {
-      odeint::integrate_times(odeint::runge_kutta4<State>(), rhs, x, begin, end,
-                              options.rk4_step, observer);
+      odeint::integrate_times(odeint::runge_kutta4<State>(), rhs, x, begin, end, options.rk4_step,
+                              observer);
     } else {
       const double dt0 = std::min(1e-4, times[last] - times[first]);
       odeint::integrate_times(

@@ -35,9 +35,11 @@ void BM_CertifyMezaCold(benchmark::State& state) {
   analysis::CacheOptions bypass;
   bypass.read = bypass.write = false;
   for (auto _ : state) {
-    const proofs::Certification run = proofs::CertifyConfig(config, [&](const models::JointBox& box) {
-      return analysis::CachedJointSpaceBounds(config.robot, box, BoundsOptionsOf(config), bypass);
-    });
+    const proofs::Certification run =
+        proofs::CertifyConfig(config, [&](const models::JointBox& box) {
+          return analysis::CachedJointSpaceBounds(config.robot, box, BoundsOptionsOf(config),
+                                                  bypass);
+        });
     benchmark::DoNotOptimize(run.certificate.verdict);
   }
 }

@@ -68,12 +68,11 @@ nlohmann::json RegionJson(const std::vector<analysis::RegionPolygon>& region) {
 // pipeline, and its slice for runs started as `start`. Empty when the bounds cannot be computed
 // (then `why` says so). Where the bounds came from is in `*source`.
 std::optional<proofs::CertifiedSlice> CertifiedSliceFor(const analysis::Config& config,
-                                                         const analysis::BasinOptions& basin,
-                                                         proofs::SliceStart start,
-                                                         bool saturation,
-                                                         const analysis::CacheOptions& cache,
-                                                         analysis::BoundsSource* source,
-                                                         std::string* verdict, std::string* why) {
+                                                        const analysis::BasinOptions& basin,
+                                                        proofs::SliceStart start, bool saturation,
+                                                        const analysis::CacheOptions& cache,
+                                                        analysis::BoundsSource* source,
+                                                        std::string* verdict, std::string* why) {
   analysis::BoundsOptions bounds_options;
   bounds_options.rel_gap = config.certify.rel_gap;
   bounds_options.time_limit = config.certify.time_limit;
@@ -105,8 +104,8 @@ nlohmann::json CertifiedJson(const proofs::CertifiedSlice& slice,
           {"global", slice.global},
           {"empty", slice.empty},
           {"inside_bounds_box", slice.inside_bounds_box},
-          {"radius", std::isfinite(slice.radius) ? nlohmann::json(slice.radius)
-                                                 : nlohmann::json(nullptr)},
+          {"radius",
+           std::isfinite(slice.radius) ? nlohmann::json(slice.radius) : nlohmann::json(nullptr)},
           {"method", slice.method},
           {"reason", slice.reason},
           {"inside_count", c.inside_count},
@@ -176,9 +175,10 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
   command->add_option("--range-deg", options->range_deg,
                       "half-width R of the grid: q~ in [-R, R] degrees on both axes")
       ->capture_default_str();
-  command->add_option("--horizon", options->horizon,
-                      "simulated time per trajectory [s]; 0: 8 time constants of the loop's "
-                      "slowest mode at the set-point (docs/config.md)")
+  command
+      ->add_option("--horizon", options->horizon,
+                   "simulated time per trajectory [s]; 0: 8 time constants of the loop's "
+                   "slowest mode at the set-point (docs/config.md)")
       ->capture_default_str();
   command->add_option("--tolerance-deg", options->tolerance_deg,
                       "converged: max |q~| at the horizon within this many degrees")
@@ -332,16 +332,17 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
           {"grid_area", basin.grid_area},
           {"region", RegionJson(basin.region)},
           {"map", grid},
-          {"map_legend", "rows from q~_J = -range up, characters from q~_I = -range right; "
-                         "# converged, . still moving at the horizon, x diverged or left the "
-                         "joint limits, - start outside the joint limits (not simulated)"},
+          {"map_legend",
+           "rows from q~_J = -range up, characters from q~_I = -range right; "
+           "# converged, . still moving at the horizon, x diverged or left the "
+           "joint limits, - start outside the joint limits (not simulated)"},
           {"final_error", final_error},
-          {"certified", slice ? CertifiedJson(*slice, *comparison, basin, verdict)
-                              : nlohmann::json(nullptr)},
-          {"certified_absent_reason", slice ? nlohmann::json(nullptr)
-                                            : nlohmann::json(no_slice_reason)},
-          {"bounds_source", options->no_certified ? nlohmann::json(nullptr)
-                                                  : reports::ToJson(bounds_source)},
+          {"certified",
+           slice ? CertifiedJson(*slice, *comparison, basin, verdict) : nlohmann::json(nullptr)},
+          {"certified_absent_reason",
+           slice ? nlohmann::json(nullptr) : nlohmann::json(no_slice_reason)},
+          {"bounds_source",
+           options->no_certified ? nlohmann::json(nullptr) : reports::ToJson(bounds_source)},
           {"wall_seconds", seconds},
           {"certify_seconds", certify_seconds},
           {"seconds_per_trajectory", seconds / basin.points()}});
@@ -366,9 +367,9 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       std::cout << "converged: |q~| <= " << basin.options.position_tolerance * kDeg
                 << " deg and |qd| <= " << basin.options.velocity_tolerance
                 << " rad/s at the horizon\n";
-      std::cout << "converged " << basin.converged_count << " of " << basin.points()
-                << " points (" << 100.0 * basin.converged_count / basin.points() << " %), "
-                << moving << " still moving at the horizon, " << failed
+      std::cout << "converged " << basin.converged_count << " of " << basin.points() << " points ("
+                << 100.0 * basin.converged_count / basin.points() << " %), " << moving
+                << " still moving at the horizon, " << failed
                 << " diverged or left the joint limits, " << basin.outside_count
                 << " outside the limits (not simulated)"
                 << (basin.CoversGrid() ? ": the basin covers the whole grid" : "") << "\n";
@@ -403,8 +404,8 @@ void AddBasinCommand(CLI::App& app, int* exit_code) {
       std::cout << "map (# converged, . still moving, x diverged or left the limits, - outside "
                    "the limits"
                 << (slice ? ", C certified, ! certified "
-                                                                  "but not converged"
-                                                             : "")
+                            "but not converged"
+                          : "")
                 << "; q~" << joint_i + 1 << " to the right, q~" << joint_j + 1 << " up):\n";
       PrintMap(basin, comparison ? &*comparison : nullptr, std::cout);
       std::cout << "time " << seconds << " s, " << 1e3 * seconds / basin.points()

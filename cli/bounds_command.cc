@@ -4,6 +4,7 @@
 #include <cfenv>
 #include <cstdio>
 #include <iostream>
+
 #include <nlohmann/json.hpp>
 
 #include "analysis/bounds_cache.h"

@@ -4,9 +4,10 @@
 /// cache's (--no-cache, --cache-dir, --cache-read-only) and the validation of the bounds'
 /// options under the names the user typed.
 
-#include <CLI/CLI.hpp>
 #include <map>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "analysis/bounds_cache.h"
 #include "analysis/joint_space_bounds.h"

@@ -1,8 +1,8 @@
 /// `robocert certify CONFIG [--json FILE] [--junit FILE] [--report DIR] [--rel-gap G]
-/// [--time-limit S] [--no-cache | --cache-dir DIR --cache-read-only]`: the verdict of the stability theorem that covers the config's
-/// controller (proofs/certificate.h). Exit 0 certified, 1 rejected or refuted, 2 bad input, 3
-/// inconclusive. The record and the report are built in reports/; this file parses the
-/// arguments and writes the files.
+/// [--time-limit S] [--no-cache | --cache-dir DIR --cache-read-only]`: the verdict of the stability
+/// theorem that covers the config's controller (proofs/certificate.h). Exit 0 certified, 1 rejected
+/// or refuted, 2 bad input, 3 inconclusive. The record and the report are built in reports/; this
+/// file parses the arguments and writes the files.
 
 #include <chrono>
 #include <cmath>
@@ -115,8 +115,8 @@ void PrintSummary(const proofs::Certificate& c, const controllers::JointUnits& u
     if (units.has_prismatic()) out << " (" << r->q_tilde_cube << " m on prismatic joints)";
     out << "\n";
     out << "ball D: radius " << r->eta << " (set by " << r->eta_limited_by << "; η of (14) "
-        << r->eta_theorem << "), inside the box of the bounds: "
-        << (r->inside_bounds_box ? "yes" : "no") << "\n";
+        << r->eta_theorem
+        << "), inside the box of the bounds: " << (r->inside_bounds_box ? "yes" : "no") << "\n";
   }
   if (const auto& f = c.falsification)
     out << "falsification: " << f->converged << "/" << f->samples << " starts converged, "
@@ -156,9 +156,10 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   command->add_option("--report-range-deg", options->report_range_deg,
                       "report: basin half-width R, q~ in [-R, R] degrees")
       ->capture_default_str();
-  command->add_option("--report-horizon", options->report_horizon,
-                      "report: simulated time per basin start [s]; 0: 8 time constants of the "
-                      "loop's slowest mode, in [2, 60] s")
+  command
+      ->add_option("--report-horizon", options->report_horizon,
+                   "report: simulated time per basin start [s]; 0: 8 time constants of the "
+                   "loop's slowest mode, in [2, 60] s")
       ->capture_default_str();
   command->add_option("--report-start", options->report_start,
                       "report: the controller state of the slice's starts: auto (omega-zero "
@@ -208,19 +209,22 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     bounds_options.rel_gap = options->rel_gap.value_or(config.certify.rel_gap);
     bounds_options.time_limit = options->time_limit.value_or(config.certify.time_limit);
     bounds_options.threads = options->threads;
-    const auto typed = [&](bool on_command_line, const std::string& option, const std::string& key) {
+    const auto typed = [&](bool on_command_line, const std::string& option,
+                           const std::string& key) {
       return on_command_line ? TypedAt{option, ""} : TypedAt{options->config, key};
     };
-    ThrowNamingTheInput(analysis::Validate(bounds_options),
-                        {{"bounds.rel_gap", typed(options->rel_gap.has_value(), "--rel-gap", "certify.rel_gap")},
-                         {"bounds.time_limit", typed(options->time_limit.has_value(), "--time-limit", "certify.time_limit")},
-                         {"bounds.threads", {"--threads", ""}}});
+    ThrowNamingTheInput(
+        analysis::Validate(bounds_options),
+        {{"bounds.rel_gap", typed(options->rel_gap.has_value(), "--rel-gap", "certify.rel_gap")},
+         {"bounds.time_limit",
+          typed(options->time_limit.has_value(), "--time-limit", "certify.time_limit")},
+         {"bounds.threads", {"--threads", ""}}});
     analysis::BoundsSource source;
     const analysis::CacheOptions cache = ToCacheOptions(options->cache);
     const proofs::Certification run =
         proofs::CertifyConfig(config, [&](const models::JointBox& box) {
-          analysis::JointSpaceBounds b =
-              analysis::CachedJointSpaceBounds(config.robot, box, bounds_options, cache, {}, &source);
+          analysis::JointSpaceBounds b = analysis::CachedJointSpaceBounds(
+              config.robot, box, bounds_options, cache, {}, &source);
           WarnAboutCache(source);
           return b;
         });
@@ -231,8 +235,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     PrintSummary(certificate, controllers::JointUnits(controllers::AngleUnits::kDeg, config.robot),
                  std::cout);
     if (bounds) std::cout << "bounds: " << reports::BoundsSourceText(source) << "\n";
-    const reports::CertifyRecord record{reports::MakeProvenance(options->config), config, bounds,
-                                        certificate, seconds, source};
+    const reports::CertifyRecord record{
+        reports::MakeProvenance(options->config), config, bounds, certificate, seconds, source};
     const nlohmann::json record_json = reports::ToJson(record);
     if (!options->report.empty()) {
       const reports::Document report =
@@ -254,7 +258,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
                            : proofs::Status::kFails;
       verdict.message = certificate.reason;
       cases.push_back(verdict);
-      reports::WriteFileAtomically(options->junit, reports::JUnitXml(options->config, cases), "--junit");
+      reports::WriteFileAtomically(options->junit, reports::JUnitXml(options->config, cases),
+                                   "--junit");
     }
     switch (certificate.verdict) {
       case proofs::Verdict::kCertified:

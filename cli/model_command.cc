@@ -1,4 +1,5 @@
-/// `robocert model ROBOT [--base-link L] [--tip-link L] [--json]`: what robocert knows about a robot.
+/// `robocert model ROBOT [--base-link L] [--tip-link L] [--json]`: what robocert knows about a
+/// robot.
 
 #include <iomanip>
 #include <iostream>

@@ -81,10 +81,10 @@ void PrintTable(const analysis::Config& config, const analysis::SimulationTrace&
     const int j = s.joint;
     out << std::left << std::setw(5) << s.step + 1 << std::setw(6) << j + 1 << std::setw(11)
         << Format(s.rise_time) << std::setw(11) << Format(s.settling_time) << std::setw(11)
-        << Format(s.overshoot) << std::setw(12)
-        << Format(AsWritten(u, j, s.steady_state_error), 3) << std::setw(11)
-        << Format(AsWritten(u, j, s.l2)) << std::setw(11) << Format(s.max_abs_torque)
-        << std::setw(10) << Format(s.time_in_saturation) << (s.converged ? "yes" : "no") << "\n";
+        << Format(s.overshoot) << std::setw(12) << Format(AsWritten(u, j, s.steady_state_error), 3)
+        << std::setw(11) << Format(AsWritten(u, j, s.l2)) << std::setw(11)
+        << Format(s.max_abs_torque) << std::setw(10) << Format(s.time_in_saturation)
+        << (s.converged ? "yes" : "no") << "\n";
   }
   if (!metrics.steps.empty()) {
     out << "L2 over the run per joint:";
@@ -143,23 +143,23 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
       nlohmann::json steps = nlohmann::json::array();
       for (const analysis::StepMetrics& s : metrics.steps) steps.push_back(MetricsJson(s));
       nlohmann::json record = reports::ToJson(reports::MakeProvenance(options->config));
-      record.update(nlohmann::json{
-          {"robot", config.robot.name},
-          {"controller", controller->Name()},
-          {"units", "SI: rad or m, s, N·m or N; joints and steps from 0"},
-          {"control_period", config.simulation.control_period},
-          {"integrator", analysis::ToString(config.simulation.integrator)},
-          {"samples", trace.samples()},
-          {"integrator_steps", trace.steps},
-          {"stopped",
-           trace.stopped.empty() ? nlohmann::json(nullptr) : nlohmann::json(trace.stopped)},
-          {"joint_limits", analysis::ToString(config.simulation.joint_limits)},
-          {"left_limits", LimitExitJson(trace)},
-          {"converged", converged},
-          {"l2_norm", metrics.l2_norm},
-          {"l2", List(metrics.l2)},
-          {"max_abs_torque", List(metrics.max_abs_torque)},
-          {"metrics", steps}});
+      record.update(
+          nlohmann::json{{"robot", config.robot.name},
+                         {"controller", controller->Name()},
+                         {"units", "SI: rad or m, s, N·m or N; joints and steps from 0"},
+                         {"control_period", config.simulation.control_period},
+                         {"integrator", analysis::ToString(config.simulation.integrator)},
+                         {"samples", trace.samples()},
+                         {"integrator_steps", trace.steps},
+                         {"stopped", trace.stopped.empty() ? nlohmann::json(nullptr)
+                                                           : nlohmann::json(trace.stopped)},
+                         {"joint_limits", analysis::ToString(config.simulation.joint_limits)},
+                         {"left_limits", LimitExitJson(trace)},
+                         {"converged", converged},
+                         {"l2_norm", metrics.l2_norm},
+                         {"l2", List(metrics.l2)},
+                         {"max_abs_torque", List(metrics.max_abs_torque)},
+                         {"metrics", steps}});
       std::cout << reports::JsonText(record);
     } else {
       PrintTable(config, trace, metrics, std::cout);

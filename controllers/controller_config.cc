@@ -91,8 +91,8 @@ FuzzyTunerParameters ReadTuner(const YamlField& field, double si_per, const std:
   field.ExpectMap({"breakpoints", "outputs"});
   const YamlField p_field = field.Required("breakpoints");
   const YamlField k_field = field.Required("outputs");
-  const Eigen::VectorXd p = ReadVector(p_field, 4, "breakpoints p1 <= p2 <= p3 <= p4 in " +
-                                                       position);
+  const Eigen::VectorXd p =
+      ReadVector(p_field, 4, "breakpoints p1 <= p2 <= p3 <= p4 in " + position);
   const Eigen::VectorXd k = ReadVector(k_field, 3, "outputs k1 <= k2 <= k3 in " + gain_unit);
   FuzzyTunerParameters user;
   for (int i = 0; i < 4; ++i) user.p[i] = p[i];

@@ -5,9 +5,10 @@
 /// position converts with the inverse factor, and its effort is N·m on a revolute joint, N on a
 /// prismatic one (17.45 N·m/deg ≈ 1000 N·m/rad; 1000 N/m stays 1000 N/m).
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "models/robot_model.h"
 

@@ -59,7 +59,8 @@ ControllerTheorem Theorem(const analysis::Config& config, const analysis::JointS
   options.alpha = config.certify.alpha;
   options.kv_rho_share = config.certify.kv_rho_share;
   options.plant = plant;
-  ControllerTheorem theorem = CheckControllerTheorem(config.controller, config.robot, bounds, options);
+  ControllerTheorem theorem =
+      CheckControllerTheorem(config.controller, config.robot, bounds, options);
   if (theorem.kind == TheoremKind::kNone) return theorem;
   // At rest the plant needs its own gravity torque, whatever the controller's model is.
   const models::RobotModel<double> plant_robot = controllers::ChangedModel(config.robot, plant);
@@ -121,8 +122,10 @@ void Falsify(const analysis::Config& config, const analysis::JointSpaceBounds& b
   }
   if (const auto& c = certificate.falsification->counterexample; c && c->kind == "step limit") {
     certificate.verdict = Verdict::kInconclusive;
-    certificate.reason = "the falsification could not simulate a start within the step limit "
-                         "(step " + std::to_string(c->step) + "): " + c->message;
+    certificate.reason =
+        "the falsification could not simulate a start within the step limit "
+        "(step " +
+        std::to_string(c->step) + "): " + c->message;
     return;
   }
   if (const auto& c = certificate.falsification->counterexample) {
@@ -301,7 +304,8 @@ Certification CertifyConfig(const analysis::Config& config, const BoundsProvider
     run.bounds = provider(CertifyBoundsBox(config));
   } catch (const std::exception& e) {  // a robot the bounds cannot handle: no verdict
     run.certificate.verdict = Verdict::kInconclusive;
-    run.certificate.reason = std::string("the joint-space bounds could not be computed: ") + e.what();
+    run.certificate.reason =
+        std::string("the joint-space bounds could not be computed: ") + e.what();
     return run;
   }
   run.certificate = Certify(config, *run.bounds);

@@ -40,12 +40,12 @@ struct IdealLoopVerdict {
 /// U(K_p, q̃(0)) < level never reach an actuator limit, so there the saturated loop is the
 /// unsaturated one and the global result applies (V = ½q̇ᵀMq̇ + U does not increase).
 struct SaturatedRegion {
-  int step{0};         ///< the set-point (task step)
-  double level{0.0};   ///< V* [J]; 0 when nothing is certified (then `reason` says why)
+  int step{0};                   ///< the set-point (task step)
+  double level{0.0};             ///< V* [J]; 0 when nothing is certified (then `reason` says why)
   Eigen::VectorXd q_tilde_axis;  ///< guaranteed |q̃_k(0)| from rest, each joint alone [rad or m]
   double q_tilde_cube{0.0};      ///< guaranteed max_k |q̃_k(0)|, all joints at once [rad or m]
-  std::string method;  ///< how V* was bounded
-  std::string reason;  ///< why it is empty
+  std::string method;            ///< how V* was bounded
+  std::string reason;            ///< why it is empty
 };
 
 struct Certificate {

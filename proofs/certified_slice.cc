@@ -79,11 +79,12 @@ CertifiedSlice MezaSlice(CertifiedSlice slice, const Certificate& certificate,
   const Eigen::VectorXd a = region.q_tilde_axis, b = region.omega_axis;
   const Eigen::VectorXd& q_d = config.task.setpoints[slice.step];
   for (int k = 0; k < n; ++k) {  // Ω_c ⊂ D ∩ B by construction; checked, not assumed
-    if (models::CoversEveryPosition(config.robot.joints[k], bounds.box.lower[k], bounds.box.upper[k]))
+    if (models::CoversEveryPosition(config.robot.joints[k], bounds.box.lower[k],
+                                    bounds.box.upper[k]))
       continue;
     if (!(q_d[k] - a[k] > bounds.box.lower[k] && q_d[k] + a[k] < bounds.box.upper[k]))
-      return Empty(slice, "joint " + std::to_string(k + 1) + ": the region's extent ±" + Text(a[k]) +
-                              " rad about the set-point leaves the box of the bounds");
+      return Empty(slice, "joint " + std::to_string(k + 1) + ": the region's extent ±" +
+                              Text(a[k]) + " rad about the set-point leaves the box of the bounds");
   }
   slice.inside_bounds_box = region.inside_bounds_box;
   slice.method = "W̄(x) ≤ c with x = (q̃, 0, ω(0)): the upper quadratic form of V (9) on D ∩ N, "

@@ -95,14 +95,15 @@ Obligation LipschitzGains(const controllers::FuzzyPidJoint& j, int joint) {
   o.id = "meza.lipschitz_gains";
   o.equation = "(2)";
   o.joint = joint;
-  o.statement = "the tuned gains k_p(|q̃|), k_v(|q̃|), k_i(|ω|) are Lipschitz (each ramp p1 < p2, "
-                "p3 < p4 where its outputs differ): Lipschitz constants " +
-                Text(lp) + " N·m/rad², " + Text(lv) + " N·m·s/rad², " + Text(li) +
-                " N·m/(rad·s)²";
+  o.statement =
+      "the tuned gains k_p(|q̃|), k_v(|q̃|), k_i(|ω|) are Lipschitz (each ramp p1 < p2, "
+      "p3 < p4 where its outputs differ): Lipschitz constants " +
+      Text(lp) + " N·m/rad², " + Text(lv) + " N·m·s/rad², " + Text(li) + " N·m/(rad·s)²";
   o.uses = {"controller.joints[" + std::to_string(joint) + "]"};
   o = DecideHypothesis(o, std::isfinite(lp) && std::isfinite(lv) && std::isfinite(li));
   if (o.status != Status::kHolds)
-    o.message = "a tuner of joint " + std::to_string(joint + 1) + " has equal breakpoints where "
+    o.message = "a tuner of joint " + std::to_string(joint + 1) +
+                " has equal breakpoints where "
                 "its outputs differ: its gain jumps, so the closed loop is not Lipschitz and V̇ "
                 "of Proposition 1 is undefined there";
   return o;
@@ -172,8 +173,7 @@ ControllerTheorem FromPid(const controllers::PidParameters& p, double gravity_sc
 
 // Why bounds over the joint limits do not hold at every reachable position.
 std::string NotEveryPosition(const models::RobotModel<double>& robot) {
-  if (!models::PeriodJointBox(robot))
-    return "a prismatic joint: the reachable set is unbounded";
+  if (!models::PeriodJointBox(robot)) return "a prismatic joint: the reachable set is unbounded";
   return "the bounds are over the joint limits, not one period of each revolute joint";
 }
 

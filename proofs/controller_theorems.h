@@ -5,6 +5,7 @@
 /// against the plant of TheoremOptions::plant; the other loop hypotheses (friction, velocity
 /// estimation, sampling) are in proofs/loop_hypotheses.h.
 ///
+// clang-format off
 /// | controller | theorem |
 /// |---|---|
 /// | fuzzy-pid | Meza et al., Proposition 1: gain ranges [k1, k3] of each tuner, ε_i = p1 of the k_i tuner, α of the law |
@@ -12,6 +13,7 @@
 /// | summed-pid | the same on the summed K_p, K_i, K_d, with the residual gravity g − ĝ |
 /// | pd-gravity, pd, reyes-tanh/sinh/atan | Reyes et al., Proposition / Takegaki–Arimoto / PD without g |
 /// | others | none yet: inconclusive |
+// clang-format on
 ///
 /// The Meza tuners: near ω = 0 the k_i tuner outputs its S-rule value k3, its LARGEST output
 /// (μ^S = 1 on [0, p1]). So Assumption 2's constant K'_il is k_iu/α, not k_il/α: in the

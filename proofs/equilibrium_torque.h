@@ -8,8 +8,9 @@
 /// joint: τ_max,i > |g_i(q*)| at every set-point of the task, g enclosed by interval evaluation
 /// (outward rounding) over q_d or the box q_d ± bound.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "analysis/joint_space_bounds.h"
 #include "models/robot_model.h"

@@ -124,7 +124,8 @@ std::string Text(double x) {
 // (10) is inconclusive is [its value, +∞), one whose (10) fails is +∞), so the obligation fails
 // only when even the most favourable ends leave no α.
 void AddAlphaFeasible(const std::vector<MezaJointGains>& gains, const MezaBounds& bounds,
-                      const Sides& sides, const AlphaInterval& sound, std::vector<Obligation>& out) {
+                      const Sides& sides, const AlphaInterval& sound,
+                      std::vector<Obligation>& out) {
   Range lowest_upper{kInfinity, kInfinity}, highest_lower{0.0, 0.0};
   for (const Interval& side : sides.upper) {
     lowest_upper.lower = std::min(lowest_upper.lower, side.lower());
@@ -143,8 +144,9 @@ void AddAlphaFeasible(const std::vector<MezaJointGains>& gains, const MezaBounds
   Obligation o;
   o.id = "meza.alpha_feasible";
   o.equation = "(11)";
-  o.statement = "min_i k_vl,i / Σ_j max_q |M_ij| > max_i k_iu,i / (k_pl,i − Σ_j max_q "
-                "|∂g_i/∂q_j|): one α satisfies (11) at every joint";
+  o.statement =
+      "min_i k_vl,i / Σ_j max_q |M_ij| > max_i k_iu,i / (k_pl,i − Σ_j max_q "
+      "|∂g_i/∂q_j|): one α satisfies (11) at every joint";
   o.lhs = lowest_upper;
   o.rhs = highest_lower;
   o.uses = {"inertia_row_sum", "gravity_jacobian_row_sum"};
@@ -153,7 +155,8 @@ void AddAlphaFeasible(const std::vector<MezaJointGains>& gains, const MezaBounds
   if (o.status == Status::kFails)
     o.message = "no feasible α: the sound interval " + interval + " 1/s is empty";
   if (o.status == Status::kInconclusive)
-    o.message = "the sound interval " + interval + " 1/s of α is empty, but the enclosures "
+    o.message = "the sound interval " + interval +
+                " 1/s of α is empty, but the enclosures "
                 "leave room for one: tighten the bounds (smaller --rel-gap)";
   out.push_back(o);
 }
@@ -294,10 +297,10 @@ MezaResult CheckMezaProposition1(const std::vector<MezaJointGains>& gains, const
     result.alpha_choice = "geometric midpoint of the sound interval";
   } else {
     result.alpha = std::isfinite(result.alpha_sound.lower) ? result.alpha_sound.lower : 1.0;
-    result.alpha_choice = "no feasible α: the sound interval is empty; evaluated at " +
-                          std::string(std::isfinite(result.alpha_sound.lower)
-                                          ? "its lower end"
-                                          : "α = 1 (its lower end is +∞)");
+    result.alpha_choice =
+        "no feasible α: the sound interval is empty; evaluated at " +
+        std::string(std::isfinite(result.alpha_sound.lower) ? "its lower end"
+                                                            : "α = 1 (its lower end is +∞)");
   }
   result.epsilon = kInfinity;
   for (const MezaJointGains& g : gains) result.epsilon = std::min(result.epsilon, g.ki_constant_radius);

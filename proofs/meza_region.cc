@@ -1,9 +1,10 @@
 #include "proofs/meza_region.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/Cholesky>
 
 #include "controllers/fuzzy_tuner.h"
 #include "models/forward_dynamics.h"
@@ -120,8 +121,9 @@ MezaRegion ComputeMezaRegion(const MezaLaw& law, const MezaResult& result,
     delta = M_PI;
     region.eta = delta;
     region.eta_limited_by = "half turn";
-    region.message = "V̇ ≤ 0 on the whole state space (k_c = 0, constant K_i, bounds over every "
-                     "position): the region is stated for |q̃_i| < π";
+    region.message =
+        "V̇ ≤ 0 on the whole state space (k_c = 0, constant K_i, bounds over every "
+        "position): the region is stated for |q̃_i| < π";
   }
 
   UpwardRounding upward;
@@ -185,8 +187,9 @@ MezaRegion ComputeMezaRegion(const MezaLaw& law, const MezaResult& result,
   if (!std::isfinite(region.eta)) {  // k_c = 0: D is the ball of {W ≤ c} ⊇ Ω_c, inside B
     region.eta = SqrtUp(Up(Interval(2.0) * Interval(c) / Interval(lambda)));
     region.eta_limited_by = "level";
-    region.message = "k_c = 0: (14) bounds nothing; V̇ < 0 is checked on the ball that holds "
-                     "{W ≤ c} ⊇ Ω_c";
+    region.message =
+        "k_c = 0: (14) bounds nothing; V̇ < 0 is checked on the ball that holds "
+        "{W ≤ c} ⊇ Ω_c";
   }
   region.inside_bounds_box = true;
   const auto radius = [&](double k) {  // √(2c/k) rounded down

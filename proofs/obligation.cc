@@ -18,9 +18,7 @@ std::string ToString(Status status) {
   return "inconclusive";
 }
 
-std::string ToString(Kind kind) {
-  return kind == Kind::kHypothesis ? "hypothesis" : "inequality";
-}
+std::string ToString(Kind kind) { return kind == Kind::kHypothesis ? "hypothesis" : "inequality"; }
 
 Obligation DecideHypothesis(Obligation obligation, bool holds) {
   constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();

@@ -368,12 +368,12 @@ Section RegionSection(const CertifyRecord& record) {
   for (Eigen::Index i = 0; i < r->box.lower.size(); ++i)
     box += std::string(i ? " × " : "") + "[" + FormatLower(r->box.lower[i], 4) + ", " +
            FormatUpper(r->box.upper[i], 4) + "]";
-  s.blocks.push_back(Paragraph{
-      "V̇ < 0 is proven on the ball of radius " + FormatLower(r->eta) + " (set by " +
-      r->eta_limited_by + (r->eta_limited_by == "box" ? ": D of (14) shrunk to the box" : "") +
-      "), which lies inside the box of the bounds " + box + " rad or m: " +
-      (r->inside_bounds_box ? "yes" : "no") + "." +
-      (r->message.empty() ? "" : " " + r->message + ".")});
+  s.blocks.push_back(Paragraph{"V̇ < 0 is proven on the ball of radius " + FormatLower(r->eta) +
+                               " (set by " + r->eta_limited_by +
+                               (r->eta_limited_by == "box" ? ": D of (14) shrunk to the box" : "") +
+                               "), which lies inside the box of the bounds " + box +
+                               " rad or m: " + (r->inside_bounds_box ? "yes" : "no") + "." +
+                               (r->message.empty() ? "" : " " + r->message + ".")});
   Table t{{"joint", "guaranteed initial error |q̃_i| [" + PositionUnit(robot) + "]",
            PositionUnit(robot) == "deg" ? "|q̇_i| [rad/s]" : "|q̇_i| [rad/s or m/s]",
            PositionUnit(robot) == "deg" ? "|ω_i| [rad·s]" : "|ω_i| [rad·s or m·s]"},

@@ -3,10 +3,11 @@
 /// Numbers and Eigen vectors as JSON values for the records: JSON has no infinity or NaN, so
 /// those become null ("unlimited" or "undefined", as the key's documentation says).
 
-#include <Eigen/Core>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 namespace robocert::reports {
 

@@ -122,10 +122,10 @@ nlohmann::json LoopJson(const proofs::LoopDescription& loop) {
           {"saturated", loop.saturated},
           {"gravity", loop.gravity},
           {"velocity", loop.velocity},
-          {"filter", loop.velocity == "measured" || loop.velocity == "backward-difference"
-                         ? nlohmann::json(nullptr)
-                         : nlohmann::json{{"a", Number(loop.filter_a)},
-                                          {"gain", Number(loop.filter_gain)}}},
+          {"filter",
+           loop.velocity == "measured" || loop.velocity == "backward-difference"
+               ? nlohmann::json(nullptr)
+               : nlohmann::json{{"a", Number(loop.filter_a)}, {"gain", Number(loop.filter_gain)}}},
           {"viscous_friction", List(loop.viscous_friction)},
           {"coulomb_friction", List(loop.coulomb_friction)},
           {"encoder_counts", loop.encoder_counts},

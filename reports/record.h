@@ -3,8 +3,9 @@
 /// The record of one `robocert certify` run as one value, and its JSON form (the `--json` file
 /// and DIR/record.json of `--report`). docs/ci-gate.md lists the keys a gate may rely on.
 
-#include <nlohmann/json.hpp>
 #include <optional>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"

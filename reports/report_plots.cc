@@ -171,12 +171,9 @@ PlotSpec BasinPlot(const analysis::BasinResult& basin,
                  "are grid points inside the certified slice [deg].";
   spec.width = 640;
   spec.height = 520;
-  spec.data = {{"converged.dat", converged.str()},
-               {"moving.dat", moving.str()},
-               {"failed.dat", failed.str()},
-               {"outside.dat", outside.str()},
-               {"outline.dat", outline.str()},
-               {"inside.dat", inside.str()}};
+  spec.data = {{"converged.dat", converged.str()}, {"moving.dat", moving.str()},
+               {"failed.dat", failed.str()},       {"outside.dat", outside.str()},
+               {"outline.dat", outline.str()},     {"inside.dat", inside.str()}};
   spec.script = script.str();
   return spec;
 }

@@ -5,7 +5,6 @@
 #include <random>
 
 #include <Eigen/Eigenvalues>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,8 +12,8 @@
 #include "controllers/fuzzy_pid.h"
 #include "controllers/pd_gravity.h"
 #include "controllers/reyes_family.h"
-#include "tests/analysis/meza_gains.h"
 #include "models/inertia.h"
+#include "tests/analysis/meza_gains.h"
 #include "tests/support/test_robots.h"
 
 namespace robocert::analysis {

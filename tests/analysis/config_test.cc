@@ -1,13 +1,12 @@
 #include "analysis/config.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <unistd.h>
 #include <variant>
 
 #include <gmock/gmock.h>
@@ -202,19 +201,19 @@ TEST(Config, PrismaticJointQuantitiesAreInMetresUnderDegrees) {
       std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits/lift-setpoint.yaml";
   const Config config = LoadConfig(path);
   const double per_deg = 180.0 / std::numbers::pi;
-  EXPECT_DOUBLE_EQ(config.task.setpoints[0][0], 0.1);                     // m
-  EXPECT_DOUBLE_EQ(config.task.setpoints[0][1], 30.0 / per_deg);          // rad
+  EXPECT_DOUBLE_EQ(config.task.setpoints[0][0], 0.1);             // m
+  EXPECT_DOUBLE_EQ(config.task.setpoints[0][1], 30.0 / per_deg);  // rad
   const auto& pd = std::get<controllers::PdParameters>(config.controller.parameters);
-  EXPECT_DOUBLE_EQ(pd.Kp[0], 1000.0);                                     // N/m
-  EXPECT_DOUBLE_EQ(pd.Kp[1], 0.5 * per_deg);                              // N·m/rad
-  EXPECT_DOUBLE_EQ(pd.Kv[0], 200.0);                                      // N·s/m
-  EXPECT_DOUBLE_EQ(pd.Kv[1], 0.05 * per_deg);                             // N·m·s/rad
+  EXPECT_DOUBLE_EQ(pd.Kp[0], 1000.0);          // N/m
+  EXPECT_DOUBLE_EQ(pd.Kp[1], 0.5 * per_deg);   // N·m/rad
+  EXPECT_DOUBLE_EQ(pd.Kv[0], 200.0);           // N·s/m
+  EXPECT_DOUBLE_EQ(pd.Kv[1], 0.05 * per_deg);  // N·m·s/rad
 
   const std::string text = models::ReadTextFile(path, "a config");
   const std::string base = std::string(ROBOCERT_SOURCE_DIR) + "/tests/data/simlimits";
-  const Config friction = ParseConfig(
-      text + "simulation: {friction: {viscous: [3, 0.1]}}\n", "lift.yaml", base);
-  EXPECT_DOUBLE_EQ(friction.simulation.viscous_friction[0], 3.0);         // N·s/m
+  const Config friction =
+      ParseConfig(text + "simulation: {friction: {viscous: [3, 0.1]}}\n", "lift.yaml", base);
+  EXPECT_DOUBLE_EQ(friction.simulation.viscous_friction[0], 3.0);  // N·s/m
   EXPECT_DOUBLE_EQ(friction.simulation.viscous_friction[1], 0.1 * per_deg);
   try {
     ParseConfig(Replace(text, "kp: [1000, 0.5]", "kp: [-1000, 0.5]"), "lift.yaml", base);
@@ -224,10 +223,10 @@ TEST(Config, PrismaticJointQuantitiesAreInMetresUnderDegrees) {
                                     "for prismatic joints)"));
   }
   // A step's amplitude is in the stepped joint's unit: 0.2 m up from 0.1 m.
-  const Config step = ParseConfig(
-      Replace(text, "setpoint: [0.1, 30]\n  duration: 3.0",
-              "step: {joint: 0, amplitude: 0.2, base: [0.1, 30], hold: 1}"),
-      "lift.yaml", base);
+  const Config step =
+      ParseConfig(Replace(text, "setpoint: [0.1, 30]\n  duration: 3.0",
+                          "step: {joint: 0, amplitude: 0.2, base: [0.1, 30], hold: 1}"),
+                  "lift.yaml", base);
   EXPECT_DOUBLE_EQ(step.task.setpoints.back()[0], 0.1 + 0.2);
   EXPECT_DOUBLE_EQ(step.task.setpoints.back()[1], 30.0 / per_deg);
   // ... and the stepped position must stay within the limits (0 .. 0.5 m).

@@ -22,11 +22,12 @@ namespace {
 constexpr double kMass = 1.0 / 3.0;  // M of the pendulum [kg·m²]
 
 Config Pendulum(double kp, double kv, const std::string& simulation) {
-  return ParseConfig("robot: pendulum\nunits: rad\ncontroller:\n  type: pd-gravity\n  kp: [" +
-                         std::to_string(kp) + "]\n  kv: [" + std::to_string(kv) +
-                         "]\ntask:\n  setpoint: [1.5707963267948966]\n  duration: 1.0\nsimulation: " +
-                         simulation + "\n",
-                     "pendulum-test");
+  return ParseConfig(
+      "robot: pendulum\nunits: rad\ncontroller:\n  type: pd-gravity\n  kp: [" + std::to_string(kp) +
+          "]\n  kv: [" + std::to_string(kv) +
+          "]\ntask:\n  setpoint: [1.5707963267948966]\n  duration: 1.0\nsimulation: " + simulation +
+          "\n",
+      "pendulum-test");
 }
 
 std::vector<std::complex<double>> Sorted(std::vector<std::complex<double>> z) {

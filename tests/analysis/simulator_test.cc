@@ -528,7 +528,9 @@ TEST(Simulator, DivergenceStopsTheRunWithTheReason) {
     o.control_period = period;
     const Task task = SetpointTask(kSetpoint, 1.0, Eigen::Vector2d::Zero());
     const SimulationTrace trace = Simulate(robot, pd, task, o);
-    if (period > 0) EXPECT_THAT(trace.stopped, ::testing::StartsWith("diverged"));
+    if (period > 0) {
+      EXPECT_THAT(trace.stopped, ::testing::StartsWith("diverged"));
+    }
     EXPECT_FALSE(trace.stopped.empty()) << period;
     EXPECT_TRUE(trace.Failed());
     EXPECT_LT(trace.samples(), period > 0 ? 1001 : 101);

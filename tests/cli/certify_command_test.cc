@@ -220,13 +220,14 @@ TEST(CertifyCommand, JUnitHasOneTestcasePerObligation) {
   EXPECT_THAT(xml, HasSubstr("<failure"));
 }
 
-
 // ---- Soundness: global claims over the reachable set, local regions inside their box, the
 // theorems' hypotheses (configs in tests/data/soundness/). ----
 
 // Every number in `j` is finite (JSON has no NaN or infinity; null stands for them).
 void ExpectEveryNumberFinite(const nlohmann::json& j, const std::string& path = "") {
-  if (j.is_number()) EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
+  if (j.is_number()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << path;
+  }
   if (j.is_object())
     for (const auto& [key, value] : j.items()) ExpectEveryNumberFinite(value, path + "." + key);
   if (j.is_array())
@@ -265,7 +266,8 @@ TEST(CertifyCommand, MezaPidOnNarrowLimitsRecordsItsBallInsideTheBox) {
 TEST(CertifyCommand, SetPointTheActuatorCannotHoldIsRejected) {
   int code = -1;
   std::string out;
-  const nlohmann::json r = Certify("tests/data/soundness/pd-gravity-heavy-pendulum.yaml", &code, &out);
+  const nlohmann::json r =
+      Certify("tests/data/soundness/pd-gravity-heavy-pendulum.yaml", &code, &out);
   ASSERT_FALSE(r.is_null()) << out;
   EXPECT_EQ(code, 1) << out;
   const auto& hold = Find(r, "equilibrium.torque_within_limits", 1);
@@ -275,8 +277,8 @@ TEST(CertifyCommand, SetPointTheActuatorCannotHoldIsRejected) {
 }
 
 TEST(CertifyCommand, PidAndFuzzyPidOnThePendulumNeverExitFour) {
-  for (const char* config : {"tests/data/soundness/pid-pendulum.yaml",
-                             "tests/data/soundness/fuzzy-pid-pendulum.yaml"}) {
+  for (const char* config :
+       {"tests/data/soundness/pid-pendulum.yaml", "tests/data/soundness/fuzzy-pid-pendulum.yaml"}) {
     int code = -1;
     std::string out;
     const nlohmann::json r = Certify(config, &code, &out);
@@ -314,8 +316,10 @@ TEST(CertifyCommand, UnlimitedEffortPrintsNoNanAnywhere) {
   }
   std::filesystem::create_directories(kTemp);
   const auto report = kTemp / "unlimited-report";
-  const auto result = RunCli("certify tests/data/soundness/pd-gravity-unlimited-effort.yaml "
-                             "--report '" + report.string() + "' --report-grid 3");
+  const auto result = RunCli(
+      "certify tests/data/soundness/pd-gravity-unlimited-effort.yaml "
+      "--report '" +
+      report.string() + "' --report-grid 3");
   EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
   EXPECT_THAT(ReadFile(report / "report.md"), Not(HasSubstr("nan")));
 }
@@ -333,8 +337,8 @@ TEST(CertifyCommand, ExactGravityCompensationIsAHypothesisNeverTheTightest) {
   // margin 0.5" from the comparison 1 > 0.5).
   std::filesystem::create_directories(kTemp);
   const auto report = kTemp / "pd-gravity-report";
-  const auto result = RunCli("certify examples/pd-gravity.yaml --report '" + report.string() +
-                             "' --report-grid 3");
+  const auto result =
+      RunCli("certify examples/pd-gravity.yaml --report '" + report.string() + "' --report-grid 3");
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   const std::string md = ReadFile(report / "report.md");
   const std::string first_line = md.substr(0, md.find('\n'));
@@ -369,7 +373,6 @@ TEST(CertifyCommand, EqualBreakpointsFailTheLipschitzHypothesis) {
   EXPECT_EQ(lipschitz["kind"], "hypothesis");
   EXPECT_THAT(r["reason"].get<std::string>(), HasSubstr("meza.lipschitz_gains"));
 }
-
 
 TEST(CertifyCommand, GlobalStatementOnAGantryIsInconclusiveAndItsPidGetsALocalVerdict) {
   int code = -1;

@@ -3,12 +3,12 @@
 // valid for a robot name that is not UTF-8, options are named as typed, and the bounds cache's
 // options (--cache-dir, --cache-read-only, --no-cache) and its refusal of a tampered entry.
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_cli.h"

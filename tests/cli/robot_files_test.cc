@@ -2,12 +2,11 @@
 // automatic choice), files that are not regular files, names the system refuses, and robot
 // mappings in configs. Every bad input exits 2 promptly with a message naming it.
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -2,10 +2,10 @@
 // over every reachable position, local regions stay inside the box of their bounds, and the
 // hypotheses the theorems need are obligations of their own. Configs in tests/data/soundness/.
 
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <cmath>
 
 #include "analysis/bounds_cache.h"
 #include "analysis/config.h"
@@ -99,7 +99,9 @@ TEST(CertifyPipeline, MezaPidOnNarrowLimitsKeepsItsBallAndRegionInsideTheBox) {
   EXPECT_TRUE(r.inside_bounds_box);
   EXPECT_LE(r.eta, delta * (1.0 + 1e-12));
   EXPECT_LE(r.eta, r.eta_theorem);
-  if (r.eta_theorem > delta) EXPECT_EQ(r.eta_limited_by, "box");
+  if (r.eta_theorem > delta) {
+    EXPECT_EQ(r.eta_limited_by, "box");
+  }
   for (int i = 0; i < 2; ++i) EXPECT_LE(r.q_tilde_axis[i], delta);
   EXPECT_DOUBLE_EQ(r.box.lower[0], 30.0 * M_PI / 180.0);
   const CertifiedSlice slice = MakeCertifiedSlice(run.certificate, config, *run.bounds, 0, 1, 0,
@@ -253,8 +255,8 @@ TEST(CertifyPipeline, SaturatedPdLoopGetsTheRegionFreeOfSaturation) {
   const Eigen::VectorXd& q_d = config.task.setpoints[0];
   for (const double sign : {1.0, -1.0}) {
     const Eigen::VectorXd q0 = q_d - sign * Eigen::VectorXd::Constant(kp.size(), r.q_tilde_cube);
-    const analysis::SimulationTrace trace = analysis::Simulate(
-        config.robot, *controller, analysis::SetpointTask(q_d, 10.0, q0), loop);
+    const analysis::SimulationTrace trace =
+        analysis::Simulate(config.robot, *controller, analysis::SetpointTask(q_d, 10.0, q0), loop);
     EXPECT_TRUE(trace.tau == trace.tau_cmd) << "a torque was clipped from sign " << sign;
     EXPECT_LT((trace.q.col(trace.samples() - 1) - q_d).norm(), 1e-6);
   }

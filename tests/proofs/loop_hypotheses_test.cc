@@ -4,13 +4,13 @@
 
 #include "proofs/loop_hypotheses.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "analysis/bounds_cache.h"
 #include "proofs/certificate.h"

@@ -1,12 +1,12 @@
 // The PD family (Reyes et al.) and PD without gravity compensation on CICESE-arm constants.
 
+#include "proofs/pd_family_proposition.h"
+
 #include <cmath>
 #include <limits>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "proofs/pd_family_proposition.h"
 
 namespace robocert::proofs {
 namespace {
@@ -105,7 +105,6 @@ TEST(PdFamily, PdWithoutGravityNeedsKpAboveTheGravityLipschitzConstant) {
   EXPECT_EQ(Find(bad, "pd.unique_equilibrium").status, Status::kFails);
   EXPECT_EQ(bad.status, Status::kFails);
 }
-
 
 TEST(PdFamily, BoundsOverTheJointLimitsOnlyMakeNoGlobalStatement) {
   PdFamilyLaw strong = Law(PdShape::kLinear, 50, 50, 10, 1);

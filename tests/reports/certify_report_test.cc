@@ -2,14 +2,14 @@
 // in the order, its HTML parses as XML (it is written as XHTML), every SVG is valid XML,
 // the Markdown opens with the verdict, and the failure paths (no gnuplot, unwritable DIR).
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "analysis/basin.h"
 #include "analysis/config.h"
