@@ -24,24 +24,6 @@ std::string Describe(const Obligation& o) {
   return s;
 }
 
-}  // namespace
-
-std::string ToString(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kCertified:
-      return "certified";
-    case Verdict::kRejected:
-      return "rejected";
-    case Verdict::kRefuted:
-      return "refuted";
-    case Verdict::kInconclusive:
-      return "inconclusive";
-  }
-  return "inconclusive";
-}
-
-namespace {
-
 FalsificationOptions FalsifyOptions(const analysis::Config& config) {
   FalsificationOptions falsify;
   falsify.samples = config.certify.samples;
@@ -257,6 +239,20 @@ void AddSaturatedRegions(const analysis::Config& config, const analysis::JointSp
 }
 
 }  // namespace
+
+std::string ToString(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kCertified:
+      return "certified";
+    case Verdict::kRejected:
+      return "rejected";
+    case Verdict::kRefuted:
+      return "refuted";
+    case Verdict::kInconclusive:
+      return "inconclusive";
+  }
+  return "inconclusive";
+}
 
 Certificate Certify(const analysis::Config& config, const analysis::JointSpaceBounds& bounds) {
   Certificate certificate;
