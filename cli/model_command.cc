@@ -44,6 +44,7 @@ nlohmann::json ModelJson(const models::LoadedRobot& loaded) {
         {"effort_limit", FiniteOrNull(j.effort_limit)},
         {"viscous_friction", j.viscous_friction},
         {"coulomb_friction", j.coulomb_friction},
+        {"armature", j.armature},
         {"link",
          {{"name", l.name},
           {"mass", l.mass},

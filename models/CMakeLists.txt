@@ -3,6 +3,8 @@
 # The catalog's robot files are compiled in, so `robocert model iiwa14` works from any folder.
 file(GLOB ROBOCERT_CATALOG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/robots/*.yaml
      ${CMAKE_SOURCE_DIR}/data/robots/*.urdf)
+# Editing a robot file re-runs the configuration, which writes the catalog again.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ROBOCERT_CATALOG_FILES})
 set(catalog_cc ${CMAKE_CURRENT_BINARY_DIR}/catalog_data.cc)
 set(entries "")
 foreach(path ${ROBOCERT_CATALOG_FILES})

@@ -49,8 +49,13 @@ VectorX<T> NewtonEuler(const RobotModel<T>& robot, const VectorX<T>& q, const Ve
 template <typename T>
 VectorX<T> InverseDynamics(const RobotModel<T>& robot, const VectorX<T>& q, const VectorX<T>& qd,
                            const VectorX<T>& qdd) {
-  // Gravity enters as an upward acceleration of the base: a_0 = (0, −g⃗).
-  return internal::NewtonEuler<T>(robot, q, qd, &qdd, Vector3<T>(-robot.gravity));
+  // Gravity enters as an upward acceleration of the base: a_0 = (0, −g⃗). The armature is
+  // not in the links' inertias; its torque I_a q̈ is added per joint.
+  VectorX<T> tau = internal::NewtonEuler<T>(robot, q, qd, &qdd, Vector3<T>(-robot.gravity));
+  for (int i = 0; i < robot.dof(); ++i) {
+    if (robot.joints[i].armature != 0.0) tau[i] += T(robot.joints[i].armature) * qdd[i];
+  }
+  return tau;
 }
 
 template <typename T>

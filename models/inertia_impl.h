@@ -21,6 +21,7 @@ MatrixX<T> Inertia(const RobotModel<T>& robot, const VectorX<T>& q) {
       M(i, j) = Dot(S[j], F);
       M(j, i) = M(i, j);
     }
+    if (robot.joints[i].armature != 0.0) M(i, i) += T(robot.joints[i].armature);
   }
   return M;
 }

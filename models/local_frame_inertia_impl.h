@@ -126,6 +126,7 @@ MatrixX<T> LocalFrameInertia(const RobotModel<T>& robot, const VectorX<T>& q) {
       M(i, j) = robot.joints[i].type == JointType::kRevolute ? T(ai.dot(L)) : T(ai.dot(P));
       M(j, i) = M(i, j);
     }
+    if (robot.joints[j].armature != 0.0) M(j, j) += T(robot.joints[j].armature);
   }
   return M;
 }

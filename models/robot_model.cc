@@ -84,6 +84,8 @@ void ValidateJoint(const Joint<double>& joint, const std::string& source, const 
   Require(std::isfinite(joint.coulomb_friction) && joint.coulomb_friction >= 0.0, source,
           f + ".friction.coulomb", "a finite non-negative coefficient",
           Number(joint.coulomb_friction));
+  Require(std::isfinite(joint.armature) && joint.armature >= 0.0, source, f + ".armature",
+          "a finite non-negative reflected inertia [kg·m² or kg]", Number(joint.armature));
 }
 
 }  // namespace
@@ -181,6 +183,12 @@ std::string ModelHash(const RobotModel<double>& robot) {
     for (double x : {j.position_lower, j.position_upper, j.velocity_limit, j.effort_limit,
                      j.viscous_friction, j.coulomb_friction})
       h.Add(x);
+    // Only a present armature is hashed, so the digests (and cached bounds) of robots without
+    // one stay as they were.
+    if (j.armature != 0.0) {
+      h.Add(std::string("armature"));
+      h.Add(j.armature);
+    }
   }
   for (const LinkInertial<double>& l : robot.links) {
     h.Add(l.name);

@@ -32,6 +32,9 @@ struct Joint {
   double effort_limit{std::numeric_limits<double>::infinity()};     ///< [N·m] or [N]
   T viscous_friction{0.0};  ///< b in τ_f = b q̇ + f_c sign(q̇) [N·m·s/rad]
   T coulomb_friction{0.0};  ///< f_c in τ_f = b q̇ + f_c sign(q̇) [N·m]
+  /// Reflected actuator inertia I_a = k_r² I_rotor (gear ratio k_r) that the joint's own
+  /// acceleration drives: M(q) becomes M(q) + diag(armature) [kg·m²] or [kg].
+  double armature{0.0};
 
   /// True for a revolute joint without position limits (URDF "continuous").
   bool IsUnlimitedRevolute() const;
@@ -112,6 +115,7 @@ Joint<U> Joint<T>::Cast() const {
   out.effort_limit = effort_limit;
   out.viscous_friction = U(viscous_friction);
   out.coulomb_friction = U(coulomb_friction);
+  out.armature = armature;
   return out;
 }
 

@@ -139,7 +139,7 @@ class RobotYamlReader {
   }
 
   Joint<double> ReadJoint(const YamlField& field, DhRow* row) const {
-    std::vector<std::string> allowed = {"name", "type", "limits", "friction", "link"};
+    std::vector<std::string> allowed = {"name", "type", "limits", "friction", "armature", "link"};
     if (dh_ == DhConvention::kNone) {
       allowed.insert(allowed.end(), {"origin", "axis"});
       if (field.Has("dh")) {
@@ -221,6 +221,13 @@ class RobotYamlReader {
       }
       if (auto coulomb = friction->Optional("coulomb")) {
         joint.coulomb_friction = coulomb->Number("a Coulomb friction torque [N·m or N]");
+      }
+    }
+    if (auto armature = field.Optional("armature")) {
+      joint.armature = armature->Number("a reflected actuator inertia [kg·m² or kg]");
+      if (!(joint.armature >= 0.0)) {
+        armature->Fail("a non-negative reflected actuator inertia [kg·m² or kg]",
+                       armature->Describe());
       }
     }
     return joint;

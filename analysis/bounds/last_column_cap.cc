@@ -57,6 +57,8 @@ std::vector<double> LastColumnCaps(const models::RobotModel<double>& robot) {
     distance += NormUpper(Enclose(robot.joints[i].p_PJ));
     if (robot.joints[i].type == models::JointType::kPrismatic) distance += Stroke(robot.joints[i]);
   }
+  // The armature adds to the diagonal entry M_{L,L} alone.
+  if (robot.joints[n - 1].armature != 0.0) caps[n - 1] += robot.joints[n - 1].armature;
   return caps;
 }
 

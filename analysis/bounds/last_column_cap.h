@@ -12,7 +12,8 @@
 /// joint frames' origins, each on its joint's axis. When the last link's centre of mass lies on
 /// its axis (u = 0: iiwa14's flange) the cap is ‖I_c a‖ for every i, the exact maximum whenever
 /// axis i can be turned parallel to I_c a, where the interval search over six joints stays at
-/// twice the value (M_17 of iiwa14: 0.002 against 0.001 kg·m² after 60 s).
+/// twice the value (M_17 of iiwa14: 0.002 against 0.001 kg·m² after 60 s). The joint's armature
+/// adds to M_{L,L} and to its cap.
 
 #include <vector>
 

@@ -9,7 +9,10 @@
 
 namespace robocert::analysis {
 
-double RotationalEnergyFloor(const models::RobotModel<double>& robot) {
+namespace {
+
+// ‖a‖_min² / λ_max(D Λ⁻¹ Dᵀ) of the links alone, rounded down; 0 when there is none.
+double LinkFloor(const models::RobotModel<double>& robot) {
   const int n = robot.dof();
   UpwardRounding rounding;
   std::vector<Interval> inverse_mu(n);  // the diagonal of Λ⁻¹
@@ -39,6 +42,18 @@ double RotationalEnergyFloor(const models::RobotModel<double>& robot) {
   const double top = LambdaMaxUpperBound(K);
   if (!(top > 0.0) || !(axis_norm2 > 0.0)) return 0.0;
   return -((-axis_norm2) / top);  // ‖a‖² / λ_max rounded down
+}
+
+}  // namespace
+
+double RotationalEnergyFloor(const models::RobotModel<double>& robot) {
+  const double links = LinkFloor(robot);
+  double armature = std::numeric_limits<double>::infinity();
+  for (const models::Joint<double>& joint : robot.joints)
+    armature = std::min(armature, joint.armature);
+  if (!(armature > 0.0)) return links;
+  UpwardRounding rounding;
+  return -((-links) - armature);  // λ_min(M + A) ≥ λ_min(M) + min_k A_kk, rounded down
 }
 
 }  // namespace robocert::analysis

@@ -16,14 +16,16 @@
 ///   λ_min(M(q)) ≥ ‖a‖_min² min_Ω Ωᵀ(Λ ⊗ 1₃)Ω / ‖(D ⊗ 1₃)Ω‖² = ‖a‖_min² / λ_max(D Λ⁻¹ Dᵀ),
 /// Λ = diag(μ_k). It is exact for massless links with isotropic inertia about parallel axes
 /// through their centres of mass (then M = D⁻ᵀ Λ D⁻¹), and about 0.81 of the true minimum on
-/// iiwa14 (7.29e-4 against 9.01e-4 kg·m²).
+/// iiwa14 (7.29e-4 against 9.01e-4 kg·m²). The joints' armature A = diag(I_a) adds to M, and
+/// λ_min(M + A) ≥ λ_min(M) + min_k I_a,k (Weyl) adds its least entry to the floor.
 
 #include "models/robot_model.h"
 
 namespace robocert::analysis {
 
-/// ‖a‖_min² / λ_max(D Λ⁻¹ Dᵀ) as above, rounded down [kg·m²]; 0 (no bound) when a joint is
-/// prismatic (it moves no link's orientation) or a link has a zero principal inertia.
+/// ‖a‖_min² / λ_max(D Λ⁻¹ Dᵀ) + min_k I_a,k as above, rounded down [kg·m²]; without armature 0
+/// (no bound) when a joint is prismatic (it moves no link's orientation) or a link has a zero
+/// principal inertia.
 double RotationalEnergyFloor(const models::RobotModel<double>& robot);
 
 }  // namespace robocert::analysis

@@ -121,6 +121,7 @@ PlantDynamicsN<N>::PlantDynamicsN(const models::RobotModel<double>& robot,
         link.inertia(0, 1) == 0.0 && link.inertia(0, 2) == 0.0 && link.inertia(1, 2) == 0.0;
     d.viscous = joint.viscous_friction;
     d.coulomb = joint.coulomb_friction;
+    d.armature = joint.armature;
   }
   planar_ = allow_planar && DetectPlanar();
 }
@@ -320,6 +321,9 @@ void PlantDynamicsN<N>::FactorInertia(const double* q) {
       const Eigen::Vector3d Ff = b.mc * b.Sv - b.hc.cross(b.Sw);
       for (int j = 0; j <= i; ++j) L_(i, j) = bodies_[j].Sw.dot(Fn) + bodies_[j].Sv.dot(Ff);
     }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (joints_[i].armature != 0.0) L_(i, i) += joints_[i].armature;
   }
   // M = L D Lᵀ in place (L's strict lower triangle over M's): plain loops beat Eigen's LDLT
   // at these sizes, and without pivoting it needs no square root.

@@ -63,6 +63,7 @@ class PlantDynamicsN {
     Eigen::Matrix3d inertia;  // about the centre of mass, link frame
     bool diagonal_inertia{false};
     double viscous{0.0}, coulomb{0.0};
+    double armature{0.0};  // added to M's diagonal
   };
   // A symmetric 3 × 3 matrix by its six entries (rotational inertias).
   struct Symmetric3 {

@@ -59,6 +59,24 @@ TEST(LastColumnCap, NeverBelowTheSampledLastColumn) {
   }
 }
 
+// The armature adds to M_{n,n} alone: the last cap grows by it, the others stay, and the caps
+// still bound the sampled column.
+TEST(LastColumnCap, ArmatureRaisesTheDiagonalCapOnly) {
+  std::mt19937 rng(19);
+  for (int trial = 0; trial < 10; ++trial) {
+    const int n = 1 + trial % 5;
+    RobotModel<double> robot = testing::RandomChain(n, rng);
+    const std::vector<double> without = LastColumnCaps(robot);
+    for (int i = 0; i < n; ++i) robot.joints[i].armature = 0.25 * (i + 1);
+    const std::vector<double> with = LastColumnCaps(robot);
+    for (int i = 0; i + 1 < n; ++i) EXPECT_EQ(with[i], without[i]) << trial << " " << i;
+    EXPECT_NEAR(with[n - 1], without[n - 1] + 0.25 * n, 1e-12) << trial;
+    EXPECT_GE(with[n - 1], without[n - 1] + 0.25 * n) << trial;
+    const Eigen::VectorXd sampled = SampledColumnMaximum(robot, 500, rng);
+    for (int i = 0; i < n; ++i) EXPECT_GE(with[i], sampled[i] * (1.0 - 1e-12)) << trial << " " << i;
+  }
+}
+
 // iiwa14's flange: centre of mass (0, 0, 0.02) m on its axis z, inertia 0.001·1 kg·m², so
 // M_{i,7} = 0.001 a_i·a_7 and the cap 0.001 is attained where axis i is parallel to axis 7
 // (q = 0 for i = 1, 3, 5).

@@ -84,6 +84,22 @@ TEST(RotationalEnergyFloor, NeverExceedsTheSmallestEigenvalueOfSampledConfigurat
   }
 }
 
+// Weyl: λ_min(M + A) ≥ λ_min(M) + min A_kk, so the floor grows by the least armature and still
+// lies below the sampled minimum.
+TEST(RotationalEnergyFloor, AddsTheLeastArmature) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 10; ++trial) {
+    const int n = 2 + trial % 5;
+    RobotModel<double> robot = testing::RandomChain(n, rng);
+    const double without = RotationalEnergyFloor(robot);
+    for (int i = 0; i < n; ++i) robot.joints[i].armature = 0.1 + 0.05 * i;
+    const double with = RotationalEnergyFloor(robot);
+    EXPECT_NEAR(with, without + 0.1, 1e-12) << trial;
+    EXPECT_LE(with, without + 0.1) << trial;  // rounded down
+    EXPECT_LE(with, SampledMinimum(robot, 500, rng)) << trial;
+  }
+}
+
 // iiwa14's flange has 1e-3 kg·m² about every axis, and the floor comes out at 0.81 of the
 // sampled minimum (9.01e-4 kg·m²): loose, but positive, which is what a certificate needs.
 TEST(RotationalEnergyFloor, IsWithinAFifthOfIiwa14sSmallestEigenvalue) {

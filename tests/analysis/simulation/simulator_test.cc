@@ -64,6 +64,29 @@ TEST(PlantDynamics, AgreesWithModelsForwardDynamics) {
   }
 }
 
+// The simulator's own M(q) takes the armature on its diagonal, on the planar path (CICESE) and
+// the spatial one, as models::ForwardDynamics does.
+TEST(PlantDynamics, ArmatureAgreesWithModelsForwardDynamics) {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (auto robot : {testing::CiceseArm(), testing::RandomChain(4, rng)}) {
+    for (int i = 0; i < robot.dof(); ++i) robot.joints[i].armature = 0.1 * (i + 1);
+    PlantDynamics plant(robot);
+    const int n = robot.dof();
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      const Eigen::VectorXd qd = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      const Eigen::VectorXd tau = Eigen::VectorXd::NullaryExpr(n, [&] { return 5 * u(rng); });
+      Eigen::VectorXd qdd(n);
+      plant.Acceleration(q.data(), qd.data(), tau.data(), qdd.data());
+      const Eigen::VectorXd expected = models::ForwardDynamics(robot, q, qd, tau);
+      EXPECT_LT((qdd - expected).norm(), 1e-9 * (1 + expected.norm()));
+      const Eigen::VectorXd back = models::InverseDynamics(robot, q, qd, qdd);
+      EXPECT_LT((back - tau).norm(), 1e-9 * (1 + tau.norm()));
+    }
+  }
+}
+
 // The fixed-size plants agree with the dynamic one, and the τ-update of q̈ (used by the sampled
 // dopri5 loop at every period) equals a fresh evaluation with the new τ, from the cached factor
 // of M and from a fresh one.
