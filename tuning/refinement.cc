@@ -18,13 +18,21 @@ double Score(const Candidate& c) {
 
 }  // namespace
 
-Eigen::Vector3d Table5Direction(const SpecJudgement& judgement) {
+Eigen::Vector3d Table5Direction(const SpecJudgement& judgement, Table5Reading reading) {
+  const bool sound = reading == Table5Reading::kSound;
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
   for (const SpecPart& p : judgement.parts) {
     if (p.met) continue;
     if (p.name == "rise_time") d[0] += 1.0;                               // P↑: rise decreases
     if (p.name == "overshoot" || p.name == "settling_time") d[2] += 1.0;  // D↑: both decrease
     if (p.name == "steady_state_error") d[1] += 1.0;                      // I↑: large decrease
+    if (!sound) continue;
+    // The same rows read backwards: P↑ and I↑ raise the overshoot, so P↓ and I↓ lower it; I↑
+    // lengthens the settling, so I↓ shortens it. Table 5 has no torque column: the torque of a
+    // step grows with P and D, so both come down when it exceeds the limits.
+    if (p.name == "overshoot") d[0] -= 1.0, d[1] -= 1.0;
+    if (p.name == "settling_time") d[1] -= 1.0;
+    if (p.name == "peak_torque") d[0] -= 1.0, d[2] -= 1.0;
   }
   return d;
 }
@@ -34,6 +42,7 @@ Refinement RefineJoint(const JointGains& start, const Evaluate& evaluate,
   Refinement r;
   r.start = start;
   const double log_max = std::log(options.max_scale);
+  const double log_min = options.reading == Table5Reading::kSound ? -log_max : 0.0;
   // Scales of a zero gain change nothing: that axis is left out of the search.
   const bool active[3] = {start.kp > 0.0, start.ki > 0.0, start.kd > 0.0};
   // A point the compass returns to is not simulated again: the search is deterministic.
@@ -69,11 +78,15 @@ Refinement RefineJoint(const JointGains& start, const Evaluate& evaluate,
     return static_cast<int>(r.candidates.size()) < options.max_candidates;
   };
 
-  Eigen::Vector3d d = Table5Direction(best.judgement);
+  Eigen::Vector3d d = Table5Direction(best.judgement, options.reading);
+  // A refused start (its certificate does not hold) follows Table 5's stability column where it
+  // is sound to: I↓ and D↑ (P is left to the search: the theorems want it above the gravity
+  // bound, so P↓ may hurt as well as help).
+  if (!best.admitted && options.reading == Table5Reading::kSound) d[1] -= 1.0, d[2] += 1.0;
   for (int k = 0; k < 3; ++k)
     if (!active[k]) d[k] = 0.0;
-  if (d.any() && budget_left()) {
-    const Eigen::Vector3d y = (h * d).cwiseMin(log_max);
+  if (!d.isZero() && budget_left()) {
+    const Eigen::Vector3d y = (h * d).cwiseMin(log_max).cwiseMax(log_min);
     const Candidate& c = run(y);
     if (Score(c) < Score(best)) best = c, x = y;
     if (done(best)) return finish("met");
@@ -87,7 +100,7 @@ Refinement RefineJoint(const JointGains& start, const Evaluate& evaluate,
       if (!active[k]) continue;
       for (const double sign : {1.0, -1.0}) {
         Eigen::Vector3d y = x;
-        y[k] = std::clamp(y[k] + sign * h, 0.0, log_max);
+        y[k] = std::clamp(y[k] + sign * h, log_min, log_max);
         if (y[k] == x[k] || !budget_left()) continue;
         const Candidate& c = run(y);
         if (Score(c) < Score(step_best)) step_best = c, step_x = y, moved = true;

@@ -77,11 +77,27 @@ struct Specification {
   }
 };
 
+/// How Step 5 reads Table 5 of Li–Yu (refinement.h).
+enum class Table5Reading {
+  kSound,    ///< gains move both ways: down as well when the response is too aggressive
+  kLiteral,  ///< the arrows as printed: PID₂ only raises gains
+};
+
+inline constexpr EnumName<Table5Reading> kTable5ReadingNames[] = {
+    {Table5Reading::kSound, "sound"}, {Table5Reading::kLiteral, "literal"}};
+/// The words of Table5Reading in files.
+constexpr std::span<const EnumName<Table5Reading>> Names(Table5Reading) {
+  return kTable5ReadingNames;
+}
+
 /// The budget and the box of Step 5's search over gain scales (refinement.h).
 struct RefineOptions {
   int max_candidates{40};  ///< simulated candidates per joint, the Table 5 start included
-  double max_scale{8.0};   ///< each gain of PD₀ + PID₁ is scaled within [1, max_scale]
+  /// Each gain of PD₀ + PID₁ is scaled within [1/max_scale, max_scale] (sound) or
+  /// [1, max_scale] (literal).
+  double max_scale{8.0};
   double first_step{2.0};  ///< the search's first scale factor, halved in log when it stalls
+  Table5Reading reading{Table5Reading::kSound};
 
   template <typename Archive>
   void Serialize(Archive& a) {
@@ -105,6 +121,9 @@ struct RefineOptions {
             .lower = 1.0,
             .upper = 1e6},
       first_step);
+    a(Field{.name = "reading",
+            .doc = "Table 5: sound (gains move both ways) or literal (PID2 only raises them)"},
+      reading);
   }
 };
 

@@ -55,8 +55,33 @@ std::string AbsoluteRobotPath(const std::string& name, const std::filesystem::pa
 
 }  // namespace
 
-controllers::SummedPidParameters SummedLaw(const TunedTerms& terms,
+TunedTerms NonNegativeTerms(const TunedTerms& terms) {
+  TunedTerms out = terms;
+  const auto split = [](double pd0, double pid1, double pid2, double* w0, double* w1, double* w2) {
+    if (pid2 >= 0.0) return;
+    const double u = pd0 + pid1 + pid2;
+    *w2 = 0.0;
+    if (u >= pd0) {
+      *w1 = u - pd0;
+    } else {
+      *w0 = u;
+      *w1 = 0.0;
+    }
+  };
+  for (Eigen::Index i = 0; i < terms.pd0.Kp.size(); ++i) {
+    split(terms.pd0.Kp[i], terms.pid1.Kp[i], terms.pid2.Kp[i], &out.pd0.Kp[i], &out.pid1.Kp[i],
+          &out.pid2.Kp[i]);
+    split(terms.pd0.Ki[i], terms.pid1.Ki[i], terms.pid2.Ki[i], &out.pd0.Ki[i], &out.pid1.Ki[i],
+          &out.pid2.Ki[i]);
+    split(terms.pd0.Kd[i], terms.pid1.Kd[i], terms.pid2.Kd[i], &out.pd0.Kd[i], &out.pid1.Kd[i],
+          &out.pid2.Kd[i]);
+  }
+  return out;
+}
+
+controllers::SummedPidParameters SummedLaw(const TunedTerms& tuned,
                                            controllers::LiYuGravitySign sign) {
+  const TunedTerms terms = NonNegativeTerms(tuned);
   controllers::SummedPidParameters law;
   law.gravity_sign = sign;
   law.terms = {terms.pd0, terms.pid1};
@@ -66,7 +91,8 @@ controllers::SummedPidParameters SummedLaw(const TunedTerms& terms,
 }
 
 std::string TunedConfigText(const std::string& config_path, const Config& config,
-                            const TunedTerms& terms) {
+                            const TunedTerms& tuned) {
+  const TunedTerms terms = NonNegativeTerms(tuned);
   YAML::Node root = YAML::Load(ReadTextFile(config_path, "a readable config file"));
   const std::filesystem::path folder = std::filesystem::path(config_path).parent_path();
   const controllers::JointUnits units(config.units, config.robot);

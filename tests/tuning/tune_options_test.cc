@@ -56,7 +56,7 @@ tune:
   model: auto
   spec: {rise_time: 0.5, overshoot: 5, settling_time: 1.5, steady_state_error: 0.1,
          peak_torque: false}
-  refine: {max_candidates: 12, max_scale: 4, first_step: 1.5}
+  refine: {max_candidates: 12, max_scale: 4, first_step: 1.5, reading: literal}
 )");
   EXPECT_EQ(o.pd0_source, Pd0Source::kGiven);
   // N·m/deg → N·m/rad: × 180/π.
@@ -76,6 +76,7 @@ tune:
   EXPECT_EQ(o.refine.max_candidates, 12);
   EXPECT_EQ(o.refine.max_scale, 4.0);
   EXPECT_EQ(o.refine.first_step, 1.5);
+  EXPECT_EQ(o.refine.reading, Table5Reading::kLiteral);
 }
 
 TEST(TuneOptions, Pd0IsTheControllersSumAndTheBaseTheFirstSetpoint) {
@@ -90,6 +91,7 @@ TEST(TuneOptions, Pd0IsTheControllersSumAndTheBaseTheFirstSetpoint) {
   EXPECT_EQ(o.model, ModelFamily::kSopdt);
   EXPECT_FALSE(o.spec.rise_time.has_value());
   EXPECT_TRUE(o.spec.peak_torque);
+  EXPECT_EQ(o.refine.reading, Table5Reading::kSound);
 }
 
 TEST(TuneOptions, Pd0AutoReadsItsSearch) {
@@ -112,6 +114,8 @@ TEST(TuneOptions, BadKeysAreNamed) {
   EXPECT_EQ(Error("tune: {step: [5, 5], model: arx}\n").field(), "tune.model");
   EXPECT_EQ(Error("tune: {step: [5, 5], refine: {max_scale: 0.5}}\n").field(),
             "tune.refine.max_scale");
+  EXPECT_EQ(Error("tune: {step: [5, 5], refine: {reading: sideways}}\n").field(),
+            "tune.refine.reading");
   EXPECT_EQ(Error("tune: {step: [5, 5], pd0: {kp: [1, -1], kd: [1, 1]}}\n").field(),
             "tune.pd0.kp[1]");
   EXPECT_EQ(Error("tune: {step: [5, 5], pd0_search: {kp_start: 1}}\n").field(), "tune.pd0_search");

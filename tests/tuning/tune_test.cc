@@ -133,5 +133,70 @@ TEST(Tune, ARuleThatDoesNotApplyIsBadInput) {
   }
 }
 
+// The CICESE arm under a PD₀ whose 10° step of joint 2 commands Kp₂ · 10° = 20 N·m against
+// joint 2's 15 N·m limit. Rule (15) on the closed loop's model (K ≈ 1) gives a PID₁ with
+// K_c = 20ξT/K, small beside PD₀'s Kp: raising gains (Table 5 as printed) cannot bring the torque
+// down, turning them down (the sound reading) can.
+const std::string kAggressiveCicese = R"(
+robot: cicese-2dof
+units: deg
+controller: {type: pd-gravity, kp: [0.5, 2], kv: [0.1, 0.04]}
+task: {setpoint: [45, 90], duration: 3}
+simulation: {control_period: 0.001}
+certify: {samples: 16}
+tune:
+  step: [10, 10]
+  hold: 2
+  model: sopdt
+  spec: {overshoot: 10, settling_time: 1.0, peak_torque: true}
+  refine: {max_candidates: 30, reading: READING}
+)";
+
+TuneResult TuneAggressiveCicese(const std::string& reading) {
+  std::string text = kAggressiveCicese;
+  text.replace(text.find("READING"), 7, reading);
+  const std::filesystem::path path = WriteConfig("cicese-" + reading + ".yaml", text);
+  const Config config = LoadConfig(path.string());
+  const TuneOptions options = LoadTuneOptions(path.string(), config);
+  TuneRun run;
+  run.bounds = {CertifyBoundsOptions(config), {}, {}};
+  return Tune(path.string(), config, options, run);
+}
+
+TEST(Tune, SoundReadingTurnsAnAggressivePdDownOnCicese) {
+  const TuneResult r = TuneAggressiveCicese("sound");
+  const double kp0 = 2.0 * 180.0 / M_PI;  // PD₀'s Kp₂ [N·m/rad]
+  const JointTuning& jt = r.joints[1];
+  EXPECT_LT(jt.pid1.Kc, 0.2 * kp0);  // PID₁ barely changes the loop
+  // PD₀ + PID₁ exceeds the torque limit; PID₂ turns Kp₂ down and meets the specification.
+  EXPECT_FALSE(jt.refinement.candidates.front().judgement.met());
+  EXPECT_TRUE(jt.refinement.met) << jt.refinement.stopped;
+  EXPECT_LT(jt.refinement.pid2.kp, 0.0);
+  EXPECT_LT(jt.refinement.best.kp, kp0);
+  EXPECT_TRUE(jt.final_judgement.met()) << jt.final_judgement.Unmet();
+  // The written terms are non-negative and add up to U.
+  const auto& law = std::get<controllers::SummedPidParameters>(r.tuned.controller.parameters);
+  double kp = 0.0;
+  for (const auto& term : law.terms) {
+    EXPECT_GE(term.Kp[1], 0.0);
+    EXPECT_GE(term.Kd[1], 0.0);
+    kp += term.Kp[1];
+  }
+  EXPECT_NEAR(kp, jt.refinement.best.kp, 1e-9 * kp0);
+}
+
+TEST(Tune, LiteralReadingCannotTurnTheAggressivePdDown) {
+  const TuneResult r = TuneAggressiveCicese("literal");
+  const JointTuning& jt = r.joints[1];
+  EXPECT_FALSE(jt.refinement.met);
+  for (const Candidate& c : jt.refinement.candidates) EXPECT_GE(c.scale.minCoeff(), 1.0);
+  EXPECT_FALSE(jt.final_judgement.met());
+  EXPECT_FALSE(r.spec_met);
+  bool torque_unmet = false;
+  for (const SpecPart& p : jt.final_judgement.parts)
+    torque_unmet = torque_unmet || (p.name == "peak_torque" && !p.met);
+  EXPECT_TRUE(torque_unmet);
+}
+
 }  // namespace
 }  // namespace robocert::tuning
