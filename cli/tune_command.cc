@@ -1,11 +1,12 @@
-/// `robocert tune CONFIG [--json FILE] [--write TUNED.yaml] [--certified-only]
-/// [--from-log LOG.csv] [--rel-gap G] [--time-limit S] [cache options]`: Li–Yu's tuning method,
-/// Steps 1–6 (tuning/tune.h), on the config's robot and loop, the result certified. Exit 0 when
-/// the specification is met and the certificate holds, 1 when either fails, 2 bad input, 3 when
-/// the specification is met and the certificate is inconclusive.
+/// `robocert tune CONFIG [--json FILE] [--report DIR] [--gnuplot BIN] [--write TUNED.yaml]
+/// [--certified-only] [--from-log LOG.csv] [--rel-gap G] [--time-limit S] [cache options]`: Li–Yu's
+/// tuning method, Steps 1–6 (tuning/tune.h), on the config's robot and loop, the result certified.
+/// Exit 0 when the specification is met and the certificate holds, 1 when either fails, 2 bad
+/// input, 3 when the specification is met and the certificate is inconclusive.
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -19,7 +20,9 @@
 #include "reports/json_values.h"
 #include "reports/output_file.h"
 #include "reports/provenance.h"
+#include "reports/report_directory.h"
 #include "reports/tune_record.h"
+#include "reports/tune_report.h"
 #include "tuning/tune.h"
 #include "tuning/tune_log.h"
 
@@ -67,7 +70,7 @@ void PrintJoint(const tuning::JointTuning& jt, std::ostream& out) {
 
 void AddTuneCommand(CLI::App& app, int* exit_code) {
   struct Options {
-    std::string config, json, write, from_log;
+    std::string config, json, report, gnuplot, write, from_log;
     bool certified_only{false};
     std::optional<double> rel_gap, time_limit;
     CacheArguments cache;
@@ -77,6 +80,14 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
       "tune", "Tune PID gains by Li–Yu's method (the config's tune: section) and certify them");
   command->add_option("CONFIG", options->config, "config file with a tune: section")->required();
   command->add_option("--json", options->json, "write the record of every step as JSON here")
+      ->check(NonEmpty());
+  command
+      ->add_option("--report", options->report,
+                   "write report.html, report.md, record.json and the plots (SVG) here")
+      ->check(NonEmpty());
+  command
+      ->add_option("--gnuplot", options->gnuplot,
+                   "report: the gnuplot executable (default: $ROBOCERT_GNUPLOT, else gnuplot)")
       ->check(NonEmpty());
   command
       ->add_option("--write", options->write,
@@ -95,6 +106,7 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
   AddCacheOptions(command, &options->cache);
   command->callback([options, exit_code] {
     const auto start = std::chrono::steady_clock::now();
+    if (!options->report.empty()) reports::CheckReportDirectory(options->report);
     if (!options->json.empty()) reports::CheckOutputFile(options->json, "--json");
     if (!options->write.empty()) reports::CheckOutputFile(options->write, "--write");
     const Config config = LoadConfig(options->config);
@@ -126,11 +138,20 @@ void AddTuneCommand(CLI::App& app, int* exit_code) {
       reports::WriteFileAtomically(options->write, result.tuned_text, "--write");
       std::cout << "tuned config: " << options->write << "\n";
     }
-    if (!options->json.empty()) {
-      const reports::TuneRecord record{reports::MakeProvenance(options->config), result, seconds};
+    const reports::TuneRecord record{reports::MakeProvenance(options->config), result, seconds};
+    if (!options->report.empty()) {
+      reports::GnuplotOptions gnuplot;
+      const char* from_env = std::getenv("ROBOCERT_GNUPLOT");
+      gnuplot.binary = !options->gnuplot.empty() ? options->gnuplot
+                       : from_env && *from_env   ? from_env
+                                                 : "gnuplot";
+      reports::WriteReportDirectory(options->report, reports::BuildTuneReport(record, gnuplot),
+                                    reports::ToJson(record));
+      std::cout << "report: " << options->report << "\n";
+    }
+    if (!options->json.empty())
       reports::WriteFileAtomically(options->json, reports::JsonText(reports::ToJson(record)),
                                    "--json");
-    }
     const bool certified = c.verdict == proofs::Verdict::kCertified;
     if (result.spec_met && certified) {
       *exit_code = kOk;

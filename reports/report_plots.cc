@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <vector>
+
+#include "analysis/identification/step_fit.h"
 
 namespace robocert::reports {
 namespace {
@@ -42,6 +45,27 @@ std::string TraceColumns(const analysis::SimulationTrace& trace, const Eigen::Ma
 }
 
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+
+// Rows "t a b" of two equally long series, at most kMaxTracePoints of them.
+std::string Columns(const std::vector<double>& t, const std::vector<double>& a,
+                    const std::vector<double>& b, double scale) {
+  std::ostringstream out = DataStream();
+  const int n = static_cast<int>(t.size());
+  const int stride = std::max(1, (n + kMaxTracePoints - 1) / kMaxTracePoints);
+  for (int k = 0; k < n; k += stride)
+    out << t[k] << " " << a[k] * scale << " " << b[k] * scale << "\n";
+  return out.str();
+}
+
+// Joint j's position and set-point in one trace, as Columns rows.
+std::string JointStep(const analysis::SimulationTrace& trace, int j) {
+  std::vector<double> t(trace.t.data(), trace.t.data() + trace.t.size()), q, q_d;
+  for (int k = 0; k < trace.samples(); ++k) {
+    q.push_back(trace.q(j, k));
+    q_d.push_back(trace.q_d(j, k));
+  }
+  return Columns(t, q, q_d, kDeg);
+}
 
 }  // namespace
 
@@ -279,6 +303,49 @@ PlotSpec ErrorPlot(const analysis::SimulationTrace& trace) {
   spec.name = "sim-error";
   spec.caption = "Simulated task: position errors q̃ = q_d − q [deg].";
   spec.data = {{"e.dat", TraceColumns(trace, error, nullptr, kDeg)}};
+  spec.script = script.str();
+  return spec;
+}
+
+PlotSpec StepFitPlot(const tuning::JointTuning& joint) {
+  const analysis::StepData& data = joint.data;
+  const analysis::ModelFit& fit = joint.fits[joint.chosen_fit];
+  std::vector<double> since(data.time.size());
+  for (std::size_t k = 0; k < since.size(); ++k) since[k] = data.time[k] - data.step_time;
+  const std::string n = std::to_string(joint.joint + 1);
+  std::ostringstream script;
+  script << "set xlabel 't − t_0 [s]'\nset ylabel 'q_" << n << " [deg]'\nset grid\n"
+         << "set key outside right top\n"
+         << "plot 'fit.dat' using 1:2 with lines lw 2 lc 1 title 'measured', "
+         << "'' using 1:3 with lines dt 2 lw 2 lc 2 title "
+         << Quoted(controllers::ModelName(fit.model)) << "\n";
+  PlotSpec spec;
+  spec.name = "tune-joint" + n + "-fit";
+  spec.caption = "Joint " + n + ", Step 3: the closed-loop step " +
+                 (joint.logged ? "from the log" : "under PD₀") + " (solid) and the identified " +
+                 controllers::ModelName(fit.model) + " model's step (dashed) [deg].";
+  spec.data = {
+      {"fit.dat", Columns(since, data.output, analysis::ModelOutput(data, fit.model), kDeg)}};
+  spec.script = script.str();
+  return spec;
+}
+
+PlotSpec TunedStepPlot(const tuning::JointTuning& joint) {
+  const int j = joint.joint;
+  const std::string n = std::to_string(j + 1);
+  std::ostringstream script;
+  script << "set xlabel 't [s]'\nset ylabel 'q_" << n << " [deg]'\nset grid\n"
+         << "set key outside right top\nplot ";
+  if (joint.experiment) script << "'pd0.dat' using 1:2 with lines lw 1.5 lc 3 title 'under PD_0', ";
+  script << "'u.dat' using 1:2 with lines lw 2 lc 1 title 'under U', "
+         << "'' using 1:3 with lines dt 2 lc 0 title 'q_{d" << n << "}'\n";
+  PlotSpec spec;
+  spec.name = "tune-joint" + n + "-step";
+  spec.caption = "Joint " + n + ": its step " +
+                 (joint.experiment ? std::string("under PD₀ and ") : std::string()) +
+                 "under the tuned U = PD₀ + PID₁ + PID₂, with the set-point (dashed) [deg].";
+  if (joint.experiment) spec.data.push_back({"pd0.dat", JointStep(joint.experiment->trace, j)});
+  spec.data.push_back({"u.dat", JointStep(joint.final_experiment.trace, j)});
   spec.script = script.str();
   return spec;
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The gnuplot scripts and data of the certify report's plots (reports/gnuplot.h draws them).
+/// The gnuplot scripts and data of the certify and tune reports' plots (reports/gnuplot.h draws
+/// them).
 /// Angles on the axes are in degrees (the reader's unit, named on the axis); gains and torques
 /// in SI.
 
@@ -13,6 +14,7 @@
 #include "controllers/fuzzy_tuner.h"
 #include "proofs/meza/proposition1.h"
 #include "reports/gnuplot.h"
+#include "tuning/tune.h"
 
 namespace robocert::reports {
 
@@ -40,5 +42,11 @@ PlotSpec PositionsPlot(const analysis::SimulationTrace& trace);
 PlotSpec TorquesPlot(const analysis::SimulationTrace& trace);
 /// The position error q̃ = q_d − q of every joint against time [deg].
 PlotSpec ErrorPlot(const analysis::SimulationTrace& trace);
+
+/// Li–Yu Step 3 of one joint: the step the identification fitted (measured) and the chosen
+/// model's prediction y₀ + Δu s(t − t₀) at the same times, against time since the step [deg].
+PlotSpec StepFitPlot(const tuning::JointTuning& joint);
+/// One joint's step under PD₀ (when simulated) and under the tuned U, with the set-point [deg].
+PlotSpec TunedStepPlot(const tuning::JointTuning& joint);
 
 }  // namespace robocert::reports

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -82,6 +85,121 @@ TEST(TuneCommand, Pd0AutoIsTheFirstRungThatCertifiesSettlesAndKeepsTheLimits) {
   }
   EXPECT_EQ(pd0["kp"][0], rounds.back()["kp"]);
   EXPECT_EQ(pd0["kd"][1], rounds.back()["kd"]);
+}
+
+// The Markdown section titled `title` (from its "## " line to the next one).
+std::string MarkdownSection(const std::string& md, const std::string& title) {
+  const auto at = md.find("\n## " + title + "\n");
+  if (at == std::string::npos) return "";
+  return md.substr(at + 1, md.find("\n## ", at + 1) - at - 1);
+}
+
+// The cells of the `row`-th data row (0-based) of the `table`-th table in `section`.
+std::vector<std::string> TableRow(const std::string& section, int table, int row) {
+  std::vector<std::vector<std::string>> rows;
+  int tables = -1;
+  bool in_table = false;
+  std::istringstream lines(section);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("|", 0) != 0) {
+      in_table = false;
+      continue;
+    }
+    if (!in_table) ++tables, in_table = true;
+    if (tables != table || line.find("---|") != std::string::npos) continue;
+    std::vector<std::string> cells;
+    for (std::size_t from = 2, to; (to = line.find(" |", from)) != std::string::npos; from = to + 3)
+      cells.push_back(line.substr(from, to - from));
+    rows.push_back(cells);
+  }
+  // rows[0] is the header.
+  return row + 1 < static_cast<int>(rows.size()) ? rows[row + 1] : std::vector<std::string>{};
+}
+
+// A number the report printed to 6 significant digits against the record's.
+void ExpectPrinted(const std::string& cell, double value, const std::string& what) {
+  ASSERT_FALSE(cell.empty()) << what;
+  EXPECT_NEAR(std::stod(cell), value, 1e-5 * std::abs(value) + 1e-300) << what << ": " << cell;
+}
+
+TEST(TuneCommand, ReportNamesEveryStepAndPrintsTheRecordsNumbers) {
+  const std::filesystem::path dir = Temp("cicese-report");
+  std::filesystem::remove_all(dir);
+  const auto tune = RunCli("tune examples/cicese-tune.yaml --report '" + dir.string() + "'");
+  for (const char* file : {"report.html", "report.md", "record.json", "tune-joint1-fit.svg",
+                           "tune-joint1-step.svg", "tune-joint2-fit.svg", "tune-joint2-step.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file << "\n" << tune.err;
+  const std::string md = ReadFile(dir / "report.md");
+  const nlohmann::json record = nlohmann::json::parse(ReadFile(dir / "record.json"));
+  EXPECT_EQ(md.substr(0, 2), "# ");
+  EXPECT_THAT(md, HasSubstr("certificate: " + record["verdict"].get<std::string>()));
+  for (const char* title :
+       {"Specification", "Steps 1–2: ĝ and PD₀", "Step 6: U = PD₀ + PID₁ + PID₂ ± ĝ",
+        "The certificate of U", "Reproducibility"})
+    EXPECT_FALSE(MarkdownSection(md, title).empty()) << title;
+  for (int j = 0; j < 2; ++j) {
+    const std::string joint = "Joint " + std::to_string(j + 1) + " — ";
+    const nlohmann::json& r = record["joints"][j];
+    // Step 3: the experiment's metrics.
+    const std::string step = MarkdownSection(md, joint + "Step 3: the closed-loop step");
+    const std::vector<std::string> metrics = TableRow(step, 0, 0);
+    ASSERT_EQ(metrics.size(), 7u) << step;
+    ExpectPrinted(metrics[0], r["experiment"]["metrics"]["rise_time"], "rise time");
+    ExpectPrinted(metrics[4], r["experiment"]["metrics"]["iae"], "IAE");
+    ExpectPrinted(metrics[5], r["experiment"]["metrics"]["peak_torque"][j], "peak torque");
+    // The identified model: fit quality, then every parameter with its standard error.
+    const std::string model = MarkdownSection(md, joint + "Step 3: the identified model");
+    const std::vector<std::string> quality = TableRow(model, 0, 0);
+    ASSERT_EQ(quality.size(), 7u) << model;
+    EXPECT_EQ(quality[0], r["model"]["model"]);
+    ExpectPrinted(quality[2], r["model"]["rms"], "rms");
+    ExpectPrinted(quality[3], r["model"]["r2"], "r2");
+    int row = 0;
+    for (const char* name : {"K", "T", "xi", "tau"}) {
+      const std::vector<std::string> parameter = TableRow(model, 1, row++);
+      ASSERT_EQ(parameter.size(), 4u) << model;
+      EXPECT_EQ(parameter[1], name);
+      ExpectPrinted(parameter[2], r["model"]["parameters"][name], name);
+      ExpectPrinted(parameter[3], r["model"]["std_errors"][name], std::string("σ ") + name);
+    }
+    // Step 4: both forms of PID₁.
+    const std::string rule = MarkdownSection(md, joint + "Step 4: PID₁ by the rule li-yu");
+    const std::vector<std::string> pid1 = TableRow(rule, 0, 0);
+    ASSERT_EQ(pid1.size(), 6u) << rule;
+    int column = 0;
+    for (const char* key : {"Kc", "Ti", "Td", "Kp", "Ki", "Kd"})
+      ExpectPrinted(pid1[column++], r["pid1"][key], key);
+    // Step 5: every candidate, and PID₂.
+    const std::string refine = MarkdownSection(md, joint + "Step 5: the refinement to PID₂");
+    const nlohmann::json& candidates = r["refinement"]["candidates"];
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const std::vector<std::string> c = TableRow(refine, 1, static_cast<int>(k));
+      ASSERT_EQ(c.size(), 7u) << refine;
+      ExpectPrinted(c[1], candidates[k]["scale"][0], "Kp scale");
+      ExpectPrinted(c[4], candidates[k]["shortfall"], "shortfall");
+    }
+    EXPECT_TRUE(TableRow(refine, 1, static_cast<int>(candidates.size())).empty());
+    const std::vector<std::string> pid2 = TableRow(refine, 2, 0);
+    ASSERT_EQ(pid2.size(), 3u) << refine;
+    ExpectPrinted(pid2[0], r["refinement"]["pid2"]["Kp"], "PID2 Kp");
+    ExpectPrinted(pid2[2], r["refinement"]["pid2"]["Kd"], "PID2 Kd");
+    // The step under U.
+    const std::string final_step = MarkdownSection(md, joint + "its step under U");
+    const std::vector<std::string> after = TableRow(final_step, 0, 0);
+    ASSERT_EQ(after.size(), 7u) << final_step;
+    ExpectPrinted(after[0], r["final"]["metrics"]["rise_time"], "final rise time");
+    ExpectPrinted(after[1], r["final"]["metrics"]["settling_time"], "final settling time");
+  }
+  // Step 6: U of every joint, the last row of its four.
+  const std::string sum = MarkdownSection(md, "Step 6: U = PD₀ + PID₁ + PID₂ ± ĝ");
+  for (int j = 0; j < 2; ++j) {
+    const std::vector<std::string> u = TableRow(sum, 0, 4 * j + 3);
+    ASSERT_EQ(u.size(), 5u) << sum;
+    EXPECT_EQ(u[1], "U");
+    ExpectPrinted(u[2], record["terms"]["U"]["kp"][j], "U kp");
+    ExpectPrinted(u[3], record["terms"]["U"]["ki"][j], "U ki");
+    ExpectPrinted(u[4], record["terms"]["U"]["kd"][j], "U kd");
+  }
 }
 
 TEST(TuneCommand, BadTuneKeysExit2NamingTheKey) {
