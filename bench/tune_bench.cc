@@ -1,9 +1,7 @@
 // `robocert tune` end to end, in-process, with the bounds cache warm (a second run of the
 // command): examples/cicese-tune.yaml (goal < 2 s) and examples/li-yu-exoskeleton-tune.yaml
 // (goal < 20 s). Besides the whole run, each example's Steps 3 (one joint's simulated step
-// under PD₀ and the fit) are timed on their own; the exoskeleton's PD₀ of (13) diverges on its
-// assumed inertias (the example says so), so its tune ends with exit 2 at the first joint and
-// its fit is of a diverged run. Run from the source directory:
+// under PD₀ and the fit) are timed on their own. Run from the source directory:
 //   build/bench/tune_bench
 
 #include <filesystem>
@@ -40,7 +38,7 @@ void TuneExample(benchmark::State& state, const char* path) {
       state.counters["spec_met"] = result.spec_met;
       state.counters["certified"] =
           result.certification.certificate.verdict == proofs::Verdict::kCertified;
-    } catch (const InputError& e) {  // the exoskeleton's PD₀ of (13) diverges: timed all the same
+    } catch (const InputError& e) {  // a tune that stops on bad input is timed all the same
       state.SetLabel(std::string("exit 2: ") + e.what());
     }
   }

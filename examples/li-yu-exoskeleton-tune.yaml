@@ -2,11 +2,13 @@
 # PD₀ of (13), their velocity filter 18 s/(s + 30) (DC gain 0.6, as printed; docs/errata.md)
 # and 1 kHz sampling, a second-order model per joint and rule (15) for PID₁. The paper's gains
 # are per rad (N·m/rad): this file is written in rad.
-# On this loop and the robot file's assumed inertias (data/robots/ucsc-exo-7dof.yaml: the paper
-# gives none) PD₀ of (13) does not stabilise the arm: the first step experiment stops at the
-# simulator's step limit within a second, torques growing past 10⁴ N·m, and `robocert tune` exits
-# 2 saying so (the damping Kd = 330 N·m·s/rad against link inertias of 10⁻³–10⁻¹ kg·m²). The
-# file states the paper's setup; a PD₀ for this model is `pd0: auto` or smaller gains.
+# The robot file's armature (reflected motor inertia, 0.3 kg·m² a joint; an assumption stated in
+# data/robots/ucsc-exo-7dof.yaml, the paper gives no motor data) is what lets PD₀ of (13) hold the
+# arm at 1 kHz: the filter turns K_d into a high-frequency stiffness b K_d ≈ 6000 N·m/rad, whose
+# mode the filter's pole damps by about a/2 = 15 rad/s and the zero-order hold's half-period delay
+# undamps by about ω² T/4; on the links' own inertias (down to 10⁻⁴ kg·m²) ω ≈ √(b K_d / I)
+# exceeds √(2a/T) ≈ 245 rad/s and the loop diverges. Any inertia above b K_d T/(2a) ≈ 0.1 kg·m²
+# per joint (or a faster control rate, or a smaller K_d) keeps it stable.
 description: Li–Yu exoskeleton, PD₀ of (13), rule (15)
 robot: ucsc-exo-7dof
 units: rad

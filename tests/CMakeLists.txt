@@ -60,6 +60,7 @@ set(integration_tests
 set(browser_tests report_browser_test)
 # Test cases of more than about 10 s, per executable (Suite.Name).
 set(slow_gravity_relaxation_test GravityRelaxation.CappedGravityBoundsAreStillAttainedOnIiwa14)
+set(slow_tune_command_test TuneCommand.ExoskeletonExampleRunsToTheVerdictCertifyGives)
 set(slow_certified_slice_test
     CertifiedSlice.SevenJointPidTorqueBoundIsTheEllipsoidsMaximumAndItsSliceSurvivesSaturation)
 

@@ -29,6 +29,14 @@
 #   links about their own long axes). Values below rounded to 6 significant digits.
 # * No position, velocity or torque limits, and no friction, are published: all joints are
 #   unlimited revolute joints (bounds then cover the whole torus, which is conservative).
+# * Armature (reflected motor inertia I_a = k_r² I_rotor, added to M(q)'s diagonal): the paper
+#   names the drives (J1-J4 motors in the base, torque carried by cables; J5-J7 small motors in
+#   link 5) but gives no rotor inertias or ratios. ASSUMED: I_a = 0.3 kg·m² on every joint, the
+#   order of a rotor of 3e-5 kg·m² behind a 100:1 reduction. It is not identified; it is chosen
+#   so that the paper's PD₀ of (13) with its filter 18 s/(s + 30) at 1 kHz is stable on this
+#   model, which needs more than about b K_d T/(2a) ≈ 0.1 kg·m² a joint
+#   (examples/li-yu-exoskeleton-tune.yaml says why). The wrist's small motors may well reflect
+#   less; then (13) is not stable on the wrist at 1 kHz.
 #
 # THE PAPER'S POTENTIAL ENERGY (Section III),
 #   U = m1 g l1 s1 + m2 g (l1 s1 + c2 l2 s1) + m3 g a3 s1 s2
@@ -51,6 +59,7 @@ gravity: [0, 0, -9.81]
 joints:
   - name: shoulder_flexion
     type: continuous
+    armature: 0.3
     axis: [1, 0, 0]
     link:
       name: link1
@@ -59,6 +68,7 @@ joints:
       inertia: {ixx: 0.139598, iyy: 0.00153, izz: 0.139598}
   - name: shoulder_abduction
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.7, 0]}
     axis: [0, 0, 1]
     link:
@@ -68,6 +78,7 @@ joints:
       inertia: {ixx: 0.00179917, iyy: 0.000765, izz: 0.00179917}
   - name: shoulder_rotation
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.1, 0]}
     axis: [0, 1, 0]
     link:
@@ -77,6 +88,7 @@ joints:
       inertia: {ixx: 0.00249083, iyy: 0.000315, izz: 0.00249083}
   - name: elbow_flexion
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.2, 0]}
     axis: [1, 0, 0]
     link:
@@ -86,6 +98,7 @@ joints:
       inertia: {ixx: 0.00052, iyy: 0.00054, izz: 0.00052}
   - name: wrist_flexion
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.05, 0]}
     axis: [1, 0, 0]
     link:
@@ -95,6 +108,7 @@ joints:
       inertia: {ixx: 0.00078, iyy: 0.00081, izz: 0.00078}
   - name: wrist_pronation
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.05, 0]}
     axis: [0, 1, 0]
     link:
@@ -104,6 +118,7 @@ joints:
       inertia: {ixx: 0.000211667, iyy: 0.00009, izz: 0.000211667}
   - name: wrist_deviation
     type: continuous
+    armature: 0.3
     origin: {xyz: [0, 0.1, 0]}
     axis: [0, 0, 1]
     link:

@@ -87,6 +87,36 @@ TEST(TuneCommand, Pd0AutoIsTheFirstRungThatCertifiesSettlesAndKeepsTheLimits) {
   EXPECT_EQ(pd0["kd"][1], rounds.back()["kd"]);
 }
 
+// The exoskeleton example: PD₀ of (13) holds the arm (the robot's armature), every joint's step
+// is fitted, the final gains meet the specification, and the verdict — rejected, since the
+// filtered velocity is not a loop the theorem covers — is the one certify gives on the written
+// config.
+TEST(TuneCommand, ExoskeletonExampleRunsToTheVerdictCertifyGives) {
+  const std::filesystem::path json = Temp("exo-tune.json");
+  const std::filesystem::path tuned = Temp("exo-tuned.yaml");
+  const auto tune = RunCli("tune examples/li-yu-exoskeleton-tune.yaml --json '" + json.string() +
+                           "' --write '" + tuned.string() + "'");
+  const nlohmann::json record = nlohmann::json::parse(ReadFile(json));
+  ASSERT_EQ(record["joints"].size(), 7u) << tune.err;
+  for (const auto& joint : record["joints"]) {
+    EXPECT_TRUE(joint["experiment"]["metrics"]["stopped"].is_null());
+    EXPECT_EQ(joint["model"]["model"], "sopdt");
+    EXPECT_TRUE(joint["model"]["converged"].get<bool>());
+    EXPECT_GT(joint["model"]["r2"].get<double>(), 0.9);
+    EXPECT_TRUE(joint["final"]["met"].get<bool>()) << joint["final"]["specification"].dump();
+  }
+  EXPECT_TRUE(record["specification_met"].get<bool>());
+  EXPECT_EQ(record["verdict"], "rejected");
+  const std::filesystem::path certify_json = Temp("exo-tuned-certify.json");
+  const auto certify =
+      RunCli("certify '" + tuned.string() + "' --json '" + certify_json.string() + "'");
+  const nlohmann::json certified = nlohmann::json::parse(ReadFile(certify_json));
+  EXPECT_EQ(record["verdict"], certified["verdict"]);
+  EXPECT_EQ(record["certificate"]["reason"], certified["reason"]);
+  EXPECT_EQ(tune.exit_code, 1);
+  EXPECT_EQ(certify.exit_code, 1);
+}
+
 // The Markdown section titled `title` (from its "## " line to the next one).
 std::string MarkdownSection(const std::string& md, const std::string& title) {
   const auto at = md.find("\n## " + title + "\n");
