@@ -232,10 +232,29 @@ double SumOfSquares(const StepData& data, const FitSamples& samples, const Proce
   return sum;
 }
 
+// The starts are ranked on at most this many samples, evenly strided: which start lies closest
+// to the record is a matter of the curve's shape, which a few thousand samples show as well as
+// a long record does, at a fraction of the residual evaluations.
+constexpr int kRankingSamples = 2000;
+
+// Σ r_i² over every k-th sample after the step, k chosen so that at most kRankingSamples count.
+double RankingSumOfSquares(const StepData& data, const FitSamples& samples,
+                           const ProcessModel& model) {
+  const int stride = std::max(1, (samples.count + kRankingSamples - 1) / kRankingSamples);
+  double sum = 0.0;
+  for (int i = 0; i < samples.count; i += stride) {
+    const double r = samples.output[i] -
+                     (data.initial +
+                      data.input_step * UnitStepResponse(model, samples.time[i] - data.step_time));
+    sum += r * r;
+  }
+  return sum;
+}
+
 struct Start {
   GraphicalMethod method;
   ProcessModel model;
-  double sum_of_squares;
+  double sum_of_squares;  ///< on the ranking samples (RankingSumOfSquares)
 };
 
 // The starting points of the methods allowed, the smallest sum of squares first.
@@ -259,7 +278,7 @@ std::vector<Start> Starts(const StepData& data, ModelFamily family, const FitOpt
       continue;
     }
     for (const ProcessModel& point : points) {
-      starts.push_back({method, point, SumOfSquares(data, samples, point)});
+      starts.push_back({method, point, RankingSumOfSquares(data, samples, point)});
     }
   }
   if (starts.empty() && first_error) throw *first_error;
