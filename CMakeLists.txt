@@ -57,9 +57,9 @@ include_directories(${CMAKE_SOURCE_DIR})
 include(cmake/robocert_kdl.cmake)
 
 # The layers, lowest first; each library links only the ones below it.
-set(ROBOCERT_LIBRARIES common models controllers response bounds simulation identification proofs
+set(ROBOCERT_LIBRARIES common models gravity controllers response bounds simulation identification proofs
     config tuning reports)
-foreach(folder common models controllers analysis/response analysis/bounds analysis/simulation
+foreach(folder common models analysis/gravity controllers analysis/response analysis/bounds analysis/simulation
         analysis/identification proofs config tuning reports)
   add_subdirectory(${folder})
 endforeach()

@@ -17,6 +17,7 @@ include(GoogleTest)
 set(test_layers
   common common
   models models
+  analysis/gravity gravity
   controllers controllers
   analysis/response response
   analysis/bounds bounds
