@@ -38,5 +38,9 @@ void AddIdentifyCommand(CLI::App& app, int* exit_code);
 /// `robocert tune CONFIG`: Li–Yu's tuning method; exit 0 when the specification is met and the
 /// tuned gains are certified, 1 when either fails, 3 inconclusive.
 void AddTuneCommand(CLI::App& app, int* exit_code);
+/// `robocert simulate-poses ROBOT --poses P.csv --noise S --out LOG.csv`: synthetic static torques.
+void AddSimulatePosesCommand(CLI::App& app, int* exit_code);
+/// `robocert identify-gravity ROBOT LOG.csv`: the base parameters of gravity from static torques.
+void AddIdentifyGravityCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   AddMetricsCommand(app, &exit_code);
   AddIdentifyCommand(app, &exit_code);
   AddTuneCommand(app, &exit_code);
+  AddSimulatePosesCommand(app, &exit_code);
+  AddIdentifyGravityCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
