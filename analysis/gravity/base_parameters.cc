@@ -76,33 +76,43 @@ std::string Disagreement(int numerical, int structural) {
 Eigen::SparseMatrix<double> StackedGravityRegressor(const models::RobotModel<double>& robot,
                                                     const Eigen::MatrixXd& poses) {
   CheckPoses(robot, poses);
-  const int n = robot.dof();
-  const int cols = models::kGravityParametersPerLink * n;
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(poses.rows()) * n * cols / 2);
-  for (Eigen::Index i = 0; i < poses.rows(); ++i) {
-    const Eigen::MatrixXd Y =
+  const Eigen::Index n = robot.dof();
+  const Eigen::Index cols = models::kGravityParametersPerLink * n;
+  Eigen::MatrixXd dense(poses.rows() * n, cols);
+  for (Eigen::Index i = 0; i < poses.rows(); ++i)
+    dense.middleRows(i * n, n) =
         models::GravityRegressor(robot, Eigen::VectorXd(poses.row(i).transpose()));
-    for (int c = 0; c < cols; ++c)
-      for (int j = 0; j < n; ++j)
-        if (Y(j, c) != 0.0) entries.emplace_back(static_cast<int>(i) * n + j, c, Y(j, c));
-  }
-  Eigen::SparseMatrix<double> out(poses.rows() * n, cols);
-  out.setFromTriplets(entries.begin(), entries.end());
+  // Compressed columns straight from the dense stack: the exact zeros (distal columns of
+  // proximal rows, axes along gravity) are left out.
+  Eigen::SparseMatrix<double> out(dense.rows(), cols);
+  Eigen::VectorXi per_column(cols);
+  for (Eigen::Index c = 0; c < cols; ++c)
+    per_column[c] = static_cast<int>((dense.col(c).array() != 0.0).count());
+  out.reserve(per_column);
+  for (Eigen::Index c = 0; c < cols; ++c)
+    for (Eigen::Index r = 0; r < dense.rows(); ++r)
+      if (dense(r, c) != 0.0) out.insert(r, c) = dense(r, c);
+  out.makeCompressed();
   return out;
 }
 
 BaseParameters FindBaseParameters(const models::RobotModel<double>& robot,
                                   const Eigen::MatrixXd& poses,
                                   const BaseParameterOptions& options) {
-  const Eigen::SparseMatrix<double> Y = StackedGravityRegressor(robot, poses);
+  return FindBaseParameters(robot, StackedGravityRegressor(robot, poses),
+                            static_cast<int>(poses.rows()), options);
+}
+
+BaseParameters FindBaseParameters(const models::RobotModel<double>& robot,
+                                  const Eigen::SparseMatrix<double>& Y, int pose_count,
+                                  const BaseParameterOptions& options) {
   const int cols = static_cast<int>(Y.cols());
   const SparseQr qr = FactorSparseQr(Y, options.tolerance);
   const int p = qr.rank;
 
   BaseParameters out;
   out.rank = p;
-  out.pose_count = static_cast<int>(poses.rows());
+  out.pose_count = pose_count;
   out.tolerance = qr.tolerance;
   out.rank_rule = RankRule(qr, Y, options.tolerance < 0.0);
   out.standard_names = models::GravityParameterNames(robot);
@@ -143,13 +153,20 @@ BaseParameters FindBaseParameters(const models::RobotModel<double>& robot,
 Eigen::SparseMatrix<double> StackedBaseRegressor(const models::RobotModel<double>& robot,
                                                  const Eigen::MatrixXd& poses,
                                                  const BaseParameters& base) {
-  const Eigen::SparseMatrix<double> Y = StackedGravityRegressor(robot, poses);
+  return StackedBaseRegressor(StackedGravityRegressor(robot, poses), base);
+}
+
+Eigen::SparseMatrix<double> StackedBaseRegressor(const Eigen::SparseMatrix<double>& Y,
+                                                 const BaseParameters& base) {
   Eigen::SparseMatrix<double> out(Y.rows(), base.rank);
-  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXi per_column(base.rank);
+  for (int i = 0; i < base.rank; ++i)
+    per_column[i] = static_cast<int>(Y.col(base.independent_columns[i]).nonZeros());
+  out.reserve(per_column);
   for (int i = 0; i < base.rank; ++i)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Y, base.independent_columns[i]); it; ++it)
-      entries.emplace_back(static_cast<int>(it.row()), i, it.value());
-  out.setFromTriplets(entries.begin(), entries.end());
+      out.insert(it.row(), i) = it.value();
+  out.makeCompressed();
   return out;
 }
 

@@ -60,9 +60,19 @@ BaseParameters FindBaseParameters(const models::RobotModel<double>& robot,
                                   const Eigen::MatrixXd& poses,
                                   const BaseParameterOptions& options = {});
 
+/// The same from a stacked regressor already formed (StackedGravityRegressor over
+/// `pose_count` poses).
+BaseParameters FindBaseParameters(const models::RobotModel<double>& robot,
+                                  const Eigen::SparseMatrix<double>& Y, int pose_count,
+                                  const BaseParameterOptions& options = {});
+
 /// Y_b stacked over the poses, N n × p: the independent columns of the stacked regressor.
 Eigen::SparseMatrix<double> StackedBaseRegressor(const models::RobotModel<double>& robot,
                                                  const Eigen::MatrixXd& poses,
+                                                 const BaseParameters& base);
+
+/// The independent columns of a stacked regressor Y already formed.
+Eigen::SparseMatrix<double> StackedBaseRegressor(const Eigen::SparseMatrix<double>& Y,
                                                  const BaseParameters& base);
 
 /// Y_b(q) = Y(q) from_base at one pose, n × p, for any scalar of models::GravityRegressor.

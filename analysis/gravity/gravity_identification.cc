@@ -112,10 +112,11 @@ GravityIdentification IdentifyGravity(const models::RobotModel<double>& robot,
   CheckLog(robot, q, tau);
   const int n = robot.dof();
   GravityIdentification out;
-  out.base = FindBaseParameters(robot, q, options.base);
   out.pose_count = static_cast<int>(q.rows());
+  const Eigen::SparseMatrix<double> Y = StackedGravityRegressor(robot, q);
+  out.base = FindBaseParameters(robot, Y, out.pose_count, options.base);
   const int p = out.base.rank;
-  const Eigen::SparseMatrix<double> Yb = StackedBaseRegressor(robot, q, out.base);
+  const Eigen::SparseMatrix<double> Yb = StackedBaseRegressor(Y, out.base);
   const Eigen::VectorXd t = Stacked(tau);
   const double rows = static_cast<double>(t.size());
 
