@@ -82,7 +82,9 @@ struct WeightedFit {
 WeightedFit SolveWeighted(const Eigen::SparseMatrix<double>& Yb, const Eigen::VectorXd& tau,
                           const Eigen::VectorXd& row_weight) {
   const Eigen::SparseMatrix<double> A = row_weight.asDiagonal() * Yb;
-  const SparseQr qr = FactorSparseQr(A, -1.0, row_weight.cwiseProduct(tau));
+  // Y_b has full column rank by construction: no rank detection here (tolerance 0 kills only
+  // exactly zero columns), so that weights far apart cannot declare a column dead.
+  const SparseQr qr = FactorSparseQr(A, 0.0, row_weight.cwiseProduct(tau));
   if (qr.rank < Yb.cols())
     throw std::runtime_error("the weighted base regressor lost rank (" + std::to_string(qr.rank) +
                              " of " + std::to_string(Yb.cols()) + ")");

@@ -108,6 +108,23 @@ TEST(GravityIdentification, PerJointNoiseIsEstimatedFromTheResiduals) {
   EXPECT_LE((exact.beta - truth).lpNorm<Eigen::Infinity>(), 1e-10);
 }
 
+// Noise levels eight orders of magnitude apart weight the rows as far apart; the weighted fit
+// keeps every base parameter and stays within 3 standard errors of the truth.
+TEST(GravityIdentification, NoiseLevelsFarApartKeepEveryBaseParameter) {
+  const RobotModel<double> robot = models::CatalogRobot("iiwa14");
+  std::mt19937 pose_rng(71);
+  const Eigen::MatrixXd q = RandomPoses(100, 7, pose_rng);
+  Eigen::VectorXd sigma = Eigen::VectorXd::Constant(7, 1.0);
+  sigma[6] = 1e-8;
+  std::mt19937_64 rng(73);
+  const GravityIdentification id =
+      IdentifyGravity(robot, q, Noisy(TrueTorques(robot, q), sigma, rng));
+  ASSERT_EQ(id.beta.size(), 12);
+  const Eigen::VectorXd truth = id.base.K * models::GravityParameters(robot);
+  for (int i = 0; i < 12; ++i)
+    EXPECT_LE(std::abs(id.beta[i] - truth[i]), 3.0 * id.standard_error[i]) << "beta" << i + 1;
+}
+
 // A 3 N·m spike on one torque among 0.05 N·m noise is flagged, and only it; Huber's loss
 // pulls the estimate back towards the truth.
 TEST(GravityIdentification, ASpikeIsFlaggedAndHuberDiscountsIt) {
