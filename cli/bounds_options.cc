@@ -40,9 +40,8 @@ bool WarnAboutCache(const analysis::BoundsSource& source) {
 
 namespace {
 
-[[noreturn]] void ThrowAt(const std::string& field, const std::string& value, std::string rule,
-                          const std::map<std::string, TypedAt>& typed_at) {
-  if (rule.rfind("must be ", 0) == 0) rule = rule.substr(8);
+[[noreturn]] void ThrowAt(const std::string& field, const std::string& value,
+                          const std::string& rule, const std::map<std::string, TypedAt>& typed_at) {
   if (const auto at = typed_at.find(field); at != typed_at.end())
     throw InputError(at->second.source, at->second.field, rule, value);
   if (field.rfind("--", 0) == 0) throw InputError(field, "", rule, value);

@@ -2,7 +2,8 @@
 /// @file
 /// What a `Validate` function returns: the field whose value breaks a rule, the value and the
 /// rule, as data (Ceres' `IsValid`), so that a caller names the field as its user typed it
-/// without parsing a message.
+/// without parsing a message. A rule is worded as the "expected" part of the InputError that
+/// shows it to the user (InputError(file, field, rule, value)), and no caller rewords it.
 
 #include <cstddef>
 #include <optional>
@@ -14,7 +15,8 @@ namespace robocert {
 struct Violation {
   std::string field;  ///< key path, e.g. "bounds.rel_gap"
   std::string value;  ///< the value as printed, e.g. "0"
-  std::string rule;   ///< what it must be, e.g. "must be > 0 and < 1"
+  /// What a valid value is, as InputError's `expected` says it, e.g. "> 0 and < 1".
+  std::string rule;
 
   /// "FIELD = VALUE: RULE" ("FIELD: RULE" when there is no single value to show), the text
   /// users read.

@@ -369,22 +369,22 @@ std::string Collapsed(const BranchAndBoundResult& r) {
 
 Validity Validate(const BoundsOptions& options) {
   if (!(options.rel_gap > 0.0 && options.rel_gap < 1.0))
-    return Violation{"bounds.rel_gap", Number(options.rel_gap), "must be > 0 and < 1"};
+    return Violation{"bounds.rel_gap", Number(options.rel_gap), "> 0 and < 1"};
   if (!(options.time_limit > 0.0) || std::isnan(options.time_limit))
-    return Violation{"bounds.time_limit", Number(options.time_limit), "must be > 0 seconds"};
+    return Violation{"bounds.time_limit", Number(options.time_limit), "> 0 seconds"};
   if (options.starts < 1)
-    return Violation{"bounds.starts", std::to_string(options.starts), "must be >= 1"};
+    return Violation{"bounds.starts", std::to_string(options.starts), ">= 1"};
   if (options.screening_points < 0)
     return Violation{"bounds.screening_points", std::to_string(options.screening_points),
-                     "must be >= 0"};
+                     ">= 0"};
   if (options.threads < 1)
-    return Violation{"bounds.threads", std::to_string(options.threads), "must be >= 1"};
+    return Violation{"bounds.threads", std::to_string(options.threads), ">= 1"};
   return std::nullopt;
 }
 
 void ThrowIfInvalid(const BoundsOptions& options) {
   if (const Validity v = Validate(options))
-    throw InputError("bounds options", v->field, v->Message());
+    throw InputError("bounds options", v->field, v->rule, v->value);
 }
 
 void ValidateJointBox(const RobotModel<double>& robot, const JointBox& box,

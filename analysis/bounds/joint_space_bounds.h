@@ -52,10 +52,10 @@ struct BoundsOptions {
 };
 
 /// Nothing when the options are valid, else the field, its value and the rule:
-/// {"bounds.rel_gap", "0", "must be > 0 and < 1"}.
+/// {"bounds.rel_gap", "0", "> 0 and < 1"}.
 Validity Validate(const BoundsOptions& options);
 
-/// Throws InputError (source "bounds options", the field, Violation::Message) unless valid.
+/// Throws InputError (source "bounds options", the field, its rule and value) unless valid.
 void ThrowIfInvalid(const BoundsOptions& options);
 
 /// The named enclosures over one box. Matrices are n × n, row-major vectors of rows.

@@ -430,7 +430,7 @@ TEST(JointSpaceBounds, RejectsBadOptionsNamingTheField) {
   options = {};
   options.starts = 0;
   ASSERT_TRUE(Validate(options).has_value());
-  EXPECT_EQ(Validate(options)->Message(), "bounds.starts = 0: must be >= 1");
+  EXPECT_EQ(Validate(options)->Message(), "bounds.starts = 0: >= 1");
   EXPECT_FALSE(Validate(BoundsOptions{}).has_value());
   const RobotModel<double> robot = Cicese();
   options = {};
