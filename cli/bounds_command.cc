@@ -70,6 +70,32 @@ void PrintTable(const analysis::JointSpaceBounds& b) {
                                : "");
 }
 
+// The archive that finds an enclosure short of its gap target.
+struct ShortOfTheGap {
+  bool found{false};
+  void Visit(const analysis::Enclosure& e) { found = found || !e.reached_gap; }
+  template <typename T>
+  void Visit(const std::vector<T>& list) {
+    for (const T& element : list) Visit(element);
+  }
+  template <typename T>
+  void Visit(const T&) {}
+  template <typename T>
+  void operator()(const Field&, const T& value) {
+    Visit(value);
+  }
+};
+
+// A budget stopped a search before its gap target: the time limit, or a box budget, which
+// leaves an enclosure short of its gap. Without a box budget only the time limit counts.
+bool StoppedByABudget(const analysis::JointSpaceBounds& b) {
+  if (b.time_limit_hit) return true;
+  if (b.options.max_boxes <= 0) return false;
+  ShortOfTheGap archive;
+  const_cast<analysis::JointSpaceBounds&>(b).Serialize(archive);  // only read through it
+  return archive.found;
+}
+
 // A --box reaching past a joint's limits is allowed (the bounds hold on the box given) but
 // covers positions the robot cannot take: say so on stderr, joints from 1.
 void WarnOutsideLimits(const models::RobotModel<double>& robot, const models::JointBox& box) {
@@ -113,6 +139,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--starts", arguments->options.starts, "Ipopt starts per program")
       ->capture_default_str();
+  AddMaxBoxesOption(command, &arguments->options.max_boxes);
   command
       ->add_option("--threads", arguments->options.threads,
                    "run the four searches concurrently when > 1")
@@ -129,7 +156,8 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
                         {{"bounds.rel_gap", {"--rel-gap", ""}},
                          {"bounds.time_limit", {"--time-limit", ""}},
                          {"bounds.starts", {"--starts", ""}},
-                         {"bounds.threads", {"--threads", ""}}});
+                         {"bounds.threads", {"--threads", ""}},
+                         {"bounds.max_boxes", {"--max-boxes", ""}}});
     analysis::ValidateJointBox(robot, box, "--box");
     WarnOutsideLimits(robot, box);
     analysis::BoundsSource source;
@@ -150,7 +178,7 @@ void AddBoundsCommand(CLI::App& app, int* exit_code) {
       PrintTable(bounds);
       std::printf("Source: %s\n", reports::BoundsSourceText(source).c_str());
     }
-    *exit_code = bounds.time_limit_hit ? kInconclusive : kOk;
+    *exit_code = StoppedByABudget(bounds) ? kInconclusive : kOk;
   });
 }
 

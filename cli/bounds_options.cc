@@ -23,6 +23,14 @@ void AddCacheOptions(CLI::App* command, CacheArguments* arguments) {
       ->excludes(no_cache);
 }
 
+void AddMaxBoxesOption(CLI::App* command, long* max_boxes) {
+  command
+      ->add_option("--max-boxes", *max_boxes,
+                   "stop each branch-and-bound search after N boxes (0: no box budget); unlike "
+                   "the time limit, the same on every machine")
+      ->capture_default_str();
+}
+
 analysis::CacheOptions ToCacheOptions(const CacheArguments& arguments) {
   analysis::CacheOptions cache;
   cache.read = !arguments.no_cache;

@@ -32,6 +32,10 @@ analysis::CacheOptions ToCacheOptions(const CacheArguments& arguments);
 /// whether it warned.
 bool WarnAboutCache(const analysis::BoundsSource& source);
 
+/// Registers --max-boxes N on `command`: the box budget of each branch-and-bound search
+/// (BoundsOptions::max_boxes), a limit the machine's speed does not change.
+void AddMaxBoxesOption(CLI::App* command, long* max_boxes);
+
 /// Where the user typed a value: an option ({"--time-limit", ""}) or a file and key path
 /// ({"robot.yaml", "certify.time_limit"}).
 struct TypedAt {

@@ -1,6 +1,6 @@
 /// `robocert certify CONFIG [--json FILE] [--junit FILE] [--report DIR] [--rel-gap G]
-/// [--time-limit S] [--no-cache | --cache-dir DIR --cache-read-only]`: the verdict of the stability
-/// theorem that covers the config's controller (proofs/certificate.h). Exit 0 certified, 1 rejected
+/// [--time-limit S] [--max-boxes N] [--no-cache | --cache-dir DIR --cache-read-only]`: the
+/// verdict of the stability theorem that covers the config's controller (proofs/certificate.h). Exit 0 certified, 1 rejected
 /// or refuted, 2 bad input, 3 inconclusive. The record and the report are built in reports/; this
 /// file parses the arguments and writes the files.
 
@@ -136,6 +136,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
   struct Options {
     std::string config, json, junit, report, gnuplot, report_start{"auto"};
     std::optional<double> rel_gap, time_limit;
+    std::optional<long> max_boxes;
     int threads{1};
     CacheArguments cache;
     int report_grid{reports::ReportOptions{}.basin_grid};
@@ -154,6 +155,9 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
                       "target relative gap of the bounds (overrides certify.rel_gap)");
   command->add_option("--time-limit", options->time_limit,
                       "time budget of the bounds [s] (overrides certify.time_limit)");
+  command->add_option("--max-boxes", options->max_boxes,
+                      "box budget of each bounds search, 0 for none (overrides "
+                      "certify.max_boxes); unlike the time limit, the same on every machine");
   command
       ->add_option("--threads", options->threads,
                    "bounds: run the four searches concurrently when > 1")
@@ -228,6 +232,7 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
     analysis::BoundsOptions& bounds_options = bounds_request.options;
     if (options->rel_gap) bounds_options.rel_gap = *options->rel_gap;
     if (options->time_limit) bounds_options.time_limit = *options->time_limit;
+    if (options->max_boxes) bounds_options.max_boxes = *options->max_boxes;
     bounds_options.threads = options->threads;
     const auto typed = [&](bool on_command_line, const std::string& option,
                            const std::string& key) {
@@ -238,6 +243,8 @@ void AddCertifyCommand(CLI::App& app, int* exit_code) {
         {{"bounds.rel_gap", typed(options->rel_gap.has_value(), "--rel-gap", "certify.rel_gap")},
          {"bounds.time_limit",
           typed(options->time_limit.has_value(), "--time-limit", "certify.time_limit")},
+         {"bounds.max_boxes",
+          typed(options->max_boxes.has_value(), "--max-boxes", "certify.max_boxes")},
          {"bounds.threads", {"--threads", ""}}});
     const Certification run = CertifyWithCache(config, bounds_request);
     const std::optional<analysis::JointSpaceBounds>& bounds = run.bounds;

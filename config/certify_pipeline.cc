@@ -23,6 +23,7 @@ analysis::BoundsOptions CertifyBoundsOptions(const Config& config) {
   analysis::BoundsOptions options;
   options.rel_gap = config.certify.rel_gap;
   options.time_limit = config.certify.time_limit;
+  options.max_boxes = config.certify.max_boxes;
   return options;
 }
 

@@ -27,7 +27,8 @@ struct Certification {
 /// provider that throws gives an inconclusive certificate whose reason says why.
 Certification CertifyConfig(const Config& config, const BoundsProvider& provider);
 
-/// The bounds options a config's `certify:` section asks for: its rel_gap and time_limit.
+/// The bounds options a config's `certify:` section asks for: its rel_gap, time_limit
+/// and max_boxes.
 analysis::BoundsOptions CertifyBoundsOptions(const Config& config);
 
 /// How the pipeline gets its bounds.

@@ -30,6 +30,7 @@ struct CertifyOptions {
   double initial_error{1.5707963267948966};  ///< PD family: initial errors in [−b, b] [rad]
   double rel_gap{1e-3};                      ///< bounds: target relative gap
   double time_limit{60.0};                   ///< bounds: time budget [s]
+  long max_boxes{0};  ///< bounds: > 0, each search stops after this many boxes (0: no budget)
 
   /// The field list (common/field_list.h), in the order of the `certify:` section's keys.
   template <typename Archive>
@@ -102,6 +103,13 @@ struct CertifyOptions {
             .expected = "a time in s",
             .check = Check::kPositive},
       time_limit);
+    a(Field{.name = "max_boxes",
+            .doc = "bounds: box budget of each search, 0 for none",
+            .expected = "a box count",
+            .check = Check::kWhole,
+            .lower = 0,
+            .upper = 1e12},
+      max_boxes);
   }
 };
 

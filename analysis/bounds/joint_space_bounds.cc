@@ -379,6 +379,9 @@ Validity Validate(const BoundsOptions& options) {
                      ">= 0"};
   if (options.threads < 1)
     return Violation{"bounds.threads", std::to_string(options.threads), ">= 1"};
+  if (options.max_boxes < 0)
+    return Violation{"bounds.max_boxes", std::to_string(options.max_boxes),
+                     ">= 0 (0: no box budget)"};
   return std::nullopt;
 }
 

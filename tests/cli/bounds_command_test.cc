@@ -104,15 +104,32 @@ TEST_F(BoundsCommand, BadBoxExitsTwoNamingTheField) {
   EXPECT_EQ(RunCli("bounds cicese-2dof --no-cache --rel-gap 0").exit_code, 2);
 }
 
-TEST_F(BoundsCommand, TinyTimeLimitExitsThreeWithSoundButLooseBounds) {
-  // A gap of 1e-12 cannot be reached in a millisecond: the searches stop, the bounds stay sound.
+TEST_F(BoundsCommand, BoxBudgetExitsThreeWithSoundButLooseBounds) {
+  // A gap of 1e-12 takes far more than 10 boxes a search: the searches stop at the budget, the
+  // bounds stay sound. data/robots/cicese-2dof.yaml: max |g_1| = (m1 lc1 + m2 l1 + m2 lc2) g0
+  // at q1 = π/2, q2 = 0 [N·m].
+  const double max_g1 = (23.902 * 0.091 + 3.880 * 0.45 + 3.880 * 0.048) * 9.81;
   const auto result =
-      RunCli("bounds cicese-2dof --json --no-cache --rel-gap 1e-12 --time-limit 0.001");
+      RunCli("bounds cicese-2dof --json --no-cache --rel-gap 1e-12 --max-boxes 10");
   ASSERT_EQ(result.exit_code, 3) << result.err;
   const nlohmann::json b = nlohmann::json::parse(result.out);
-  EXPECT_TRUE(b["time_limit_hit"].get<bool>());
+  EXPECT_FALSE(b["time_limit_hit"].get<bool>());
+  EXPECT_EQ(b["options"]["max_boxes"], 10);
   const nlohmann::json& e = b["gravity_abs_max"][0];
-  EXPECT_LE(e["lower"].get<double>(), e["upper"].get<double>());
+  EXPECT_FALSE(e["reached_gap"].get<bool>());
+  EXPECT_LE(e["lower"].get<double>(), max_g1 * (1 + 1e-12));
+  EXPECT_GE(e["upper"].get<double>(), max_g1 * (1 - 1e-12));
+  EXPECT_GT(e["gap"].get<double>(), 1e-12);
+  EXPECT_EQ(RunCli("bounds cicese-2dof --no-cache --max-boxes -1").exit_code, 2);
+}
+
+TEST_F(BoundsCommand, ExitCodeSaysWhetherTheTimeLimitStoppedASearch) {
+  // Whether 1 ms is enough depends on the machine; the exit code must agree with the record
+  // either way.
+  const auto result =
+      RunCli("bounds cicese-2dof --json --no-cache --rel-gap 1e-12 --time-limit 0.001");
+  const nlohmann::json b = nlohmann::json::parse(result.out);
+  EXPECT_EQ(result.exit_code, b["time_limit_hit"].get<bool>() ? 3 : 0) << result.err;
 }
 
 TEST_F(BoundsCommand, SecondRunIsReadFromTheCacheAndNoCacheBypassesIt) {

@@ -193,23 +193,39 @@ TEST(CertifyCommand, BadCertifyKeyExitsTwoNamingTheKey) {
   EXPECT_THAT(result.err, HasSubstr("certify.samples"));
 }
 
-// Bounds that had 0.2 s on seven joints. Since the rotational-energy floor gives λ_min a
-// positive sound side, iiwa14's PID gets a region, and falsification samples starts in its
-// 21-dimensional state (which hung until BallPoint stopped rejection-sampling the ball from the
-// cube: about 1.5e8 Halton points a start). Looser bounds on a slower machine may leave the
-// verdict inconclusive: never a crash, a hang or a failure.
-TEST(CertifyCommand, SevenJointRobotWithinATinyTimeLimitEndsCertifiedOrInconclusive) {
+// Seven joints with a budget of 2000 boxes a bounds search (certify.max_boxes), so the verdict
+// is the same on every machine. With the rotational-energy floor λ_min has a positive sound
+// side, iiwa14's PID gets a region, and falsification samples starts in its 21-dimensional
+// state (which hung until BallPoint stopped rejection-sampling the ball from the cube: about
+// 1.5e8 Halton points a start).
+TEST(CertifyCommand, SevenJointRobotWithinABoxBudgetIsCertified) {
   int code = -1;
   std::string out;
-  const nlohmann::json r =
-      Certify("tests/data/certify/iiwa-time-limit.yaml", &code, &out, "--threads 2");
-  EXPECT_TRUE(code == 0 || code == 3) << out;
+  const nlohmann::json r = Certify("tests/data/certify/iiwa-box-budget.yaml", &code, &out);
   ASSERT_FALSE(r.is_null()) << out;
-  EXPECT_TRUE(r["verdict"] == "certified" || r["verdict"] == "inconclusive") << r["verdict"];
-  if (r["verdict"] == "certified") {
-    EXPECT_GT(r["region_of_attraction"]["level"].get<double>(), 0.0);
-    EXPECT_EQ(r["falsification"]["converged"], r["falsification"]["samples"]);
-    EXPECT_GT(r["bounds"]["inertia_eigen_min"]["lower"].get<double>(), 0.0);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_EQ(r["verdict"], "certified");
+  EXPECT_EQ(r["bounds"]["options"]["max_boxes"], 2000);
+  EXPECT_FALSE(r["bounds"]["time_limit_hit"].get<bool>());
+  EXPECT_GT(r["region_of_attraction"]["level"].get<double>(), 0.0);
+  EXPECT_EQ(r["falsification"]["converged"], r["falsification"]["samples"]);
+  EXPECT_GT(r["bounds"]["inertia_eigen_min"]["lower"].get<double>(), 0.0);
+}
+
+// --max-boxes overrides certify.max_boxes; a negative budget is bad input on either side.
+TEST(CertifyCommand, MaxBoxesOverridesTheConfigAndANegativeOneExitsTwo) {
+  int code = -1;
+  const nlohmann::json r = Certify("examples/pd-gravity.yaml", &code, nullptr, "--max-boxes 7");
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["bounds"]["options"]["max_boxes"], 7);
+  struct Case {
+    std::string arguments, names;
+  };
+  for (const Case& c : {Case{"examples/pd-gravity.yaml --max-boxes -1", "--max-boxes"},
+                        Case{"tests/data/certify/bad-max-boxes.yaml", "certify.max_boxes"}}) {
+    const auto result = RunCli("certify " + c.arguments);
+    EXPECT_EQ(result.exit_code, 2) << c.arguments;
+    EXPECT_THAT(result.err, HasSubstr(c.names));
   }
 }
 

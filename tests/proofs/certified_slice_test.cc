@@ -290,7 +290,7 @@ TEST(CertifiedSlice, MezaTorqueBoundIsTheLargestTorqueOverTheEllipsoid) {
   ExpectTorqueBoundIsTheEllipsoidsMaximum(c);
 }
 
-// iiwa14's PID (tests/data/certify/iiwa-time-limit.yaml): the bound is 219 N·m on joint 1, where
+// iiwa14's PID (tests/data/certify/iiwa-box-budget.yaml): the bound is 219 N·m on joint 1, where
 // the single radius gave 4596 against a limit of 320, so the saturated slice is no longer empty.
 // The bounds get a budget of boxes, not of seconds, so the verdict is the same on every machine:
 // the time limit is far beyond what the boxes take and must not be reached.
@@ -298,8 +298,8 @@ TEST(CertifiedSlice, SevenJointPidTorqueBoundIsTheEllipsoidsMaximumAndItsSliceSu
   analysis::BoundsOptions options;
   options.rel_gap = 1e-3;
   options.time_limit = 3600.0;
-  options.max_boxes = kIiwaBoxes;
-  const Certified c = CertifyExample("tests/data/certify/iiwa-time-limit.yaml", 1.0, &options);
+  options.max_boxes = kIiwaBoxes;  // the config's own budget
+  const Certified c = CertifyExample("tests/data/certify/iiwa-box-budget.yaml", 1.0, &options);
   ASSERT_FALSE(c.bounds.time_limit_hit);
   ASSERT_EQ(c.certificate.verdict, Verdict::kCertified) << c.certificate.reason;
   ExpectTorqueBoundIsTheEllipsoidsMaximum(c);
