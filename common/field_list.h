@@ -36,6 +36,9 @@ struct Field {
   /// What a valid value is, as an error message says it ("a time in s"); "{angle}" stands for
   /// the config's angle unit.
   std::string_view expected{};
+  /// What one element of a list field is, as an error message says it, without an article:
+  /// "gain in {e}/{p}" in a list of "gains in {e}/{p}" ({e}, {p}: controllers::JointUnits).
+  std::string_view element{};
   Check check{Check::kAny};
   double lower{0.0};  ///< the rule's lower end (kOpen, kAtLeast, kWhole)
   double upper{0.0};  ///< the rule's upper end (kOpen, kPositiveAtMost, kWhole)

@@ -5,7 +5,7 @@
 
 #include "common/input_error.h"
 #include "common/text_file.h"
-#include "config/yaml_archive.h"
+#include "controllers/yaml_archive.h"
 #include "models/catalog.h"
 #include "models/yaml_reader.h"
 #include "models/yaml_values.h"

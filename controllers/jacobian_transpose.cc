@@ -4,10 +4,8 @@
 
 #include "controllers/controller_config.h"
 #include "controllers/gain_checks.h"
-#include "controllers/law_reading.h"
 #include "models/gravity.h"
 #include "models/kinematics.h"
-#include "models/yaml_values.h"
 
 namespace robocert::controllers {
 
@@ -63,23 +61,6 @@ double JacobianTranspose::Potential(const Eigen::VectorXd& q, const Eigen::Vecto
          ShapePotential(parameters_.shape, parameters_.lambda[c] * x_tilde[c]);
   }
   return U;
-}
-
-JacobianTransposeParameters ParseJacobianTranspose(const models::YamlField& section,
-                                                   const JointUnits& units) {
-  JacobianTransposeParameters p;
-  if (auto f = section.Optional("shape")) {
-    const std::string shape = models::ReadChoice(*f, {"tanh", "sinh", "atan"});
-    p.shape = shape == "tanh"   ? ReyesShape::kTanh
-              : shape == "sinh" ? ReyesShape::kSinh
-                                : ReyesShape::kAtan;
-  }
-  p.Kp = ReadPerAxis(section.Required("kp"), "task-space gains in N");
-  p.lambda = ReadPerAxis(section.Required("lambda"), "task-space scalings in 1/m");
-  p.Kv = ReadEfforts(section.Required("kv"), units, "gains");
-  p.lambda_v = ReadPerPosition(section.Required("lambda_v"), units, "s/{p}", true);
-  p.target = ReadTarget(section);
-  return p;
 }
 
 std::unique_ptr<Controller> MakeJacobianTranspose(const JacobianTransposeParameters& parameters,

@@ -11,6 +11,7 @@
 #include "common/field_list.h"
 #include "common/violation.h"
 #include "controllers/controller.h"
+#include "controllers/gain_fields.h"
 #include "controllers/law_declarations.h"
 #include "controllers/reyes_shape.h"
 #include "models/robot_model.h"
@@ -33,14 +34,13 @@ struct JacobianTransposeParameters {
   template <typename Archive>
   void Serialize(Archive& a) {
     a(Field{.name = "shape", .doc = "f: `tanh` (default), `sinh` or `atan`"}, shape);
-    a(Field{.name = "kp", .unit = "N", .doc = "amplitudes per base axis x, y, z, > 0"}, Kp);
-    a(Field{.name = "lambda", .unit = "1/m", .doc = "scalings of x̃ per base axis, > 0"}, lambda);
-    a(Field{.name = "kv", .unit = "N·m", .doc = "amplitudes of K_v f(Λ_v q̇), one per joint, > 0"},
-      Kv);
-    a(Field{.name = "lambda_v", .unit = "s/angle", .doc = "scalings Λ_v of q̇, one per joint, > 0"},
+    a(kTaskSpaceAmplitudes, Kp);
+    a(kTaskSpaceScalings, lambda);
+    a(kShapedDampingAmplitudes, Kv);
+    a(GainList("lambda_v", "s/angle", "scalings Λ_v of q̇, one per joint, > 0", "gains in s/{p}",
+               "gain in s/{p}", Check::kPositive, Conversion::kPerPosition),
       lambda_v);
-    a(Field{.name = "target", .unit = "m", .doc = "the tool-point target x_d (3); default x(q_d)"},
-      target);
+    a(kToolPointTarget, target);
   }
 };
 
@@ -69,10 +69,6 @@ class JacobianTranspose final : public Controller {
   models::RobotModel<double> model_;
   bool gravity_compensation_;
 };
-
-/// A `jacobian-transpose` section, in SI. @throws InputError naming the key.
-JacobianTransposeParameters ParseJacobianTranspose(const models::YamlField& section,
-                                                   const JointUnits& units);
 
 /// The JacobianTranspose of `spec`, with the kinematics (and ĝ) of `robot` changed by
 /// spec.gravity_model.

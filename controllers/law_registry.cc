@@ -13,6 +13,7 @@
 #include "controllers/reyes_family.h"
 #include "controllers/reyes_switching.h"
 #include "controllers/summed_pid.h"
+#include "controllers/yaml_archive.h"
 
 namespace robocert::controllers {
 namespace {
@@ -33,11 +34,11 @@ struct FieldCollector {
   }
 };
 
-// A law whose keys are the field list of its Parameters, whose Parse gives, and whose Make
+// A law whose keys are the field list of its Parameters, whose `parse` gives, and whose Make
 // takes, its own alternative of ControllerParameters.
 template <typename Parameters>
-Law Entry(std::string name, GravityKeys gravity, TypedParse<Parameters> parse,
-          TypedMake<Parameters> make) {
+Law ParsedBy(std::string name, GravityKeys gravity, TypedParse<Parameters> parse,
+             TypedMake<Parameters> make) {
   FieldCollector keys;
   Parameters{}.Serialize(keys);
   Law law{std::move(name), std::move(keys.fields), gravity, nullptr, nullptr};
@@ -56,31 +57,50 @@ Law Entry(std::string name, GravityKeys gravity, TypedParse<Parameters> parse,
   return law;
 }
 
+// The parameters a section gives through their field list, in SI; `complete` (if any) then
+// sets what the law derives from its type or from other keys.
+template <typename Parameters>
+TypedParse<Parameters> ThroughFieldList(std::function<Parameters(Parameters)> complete = {}) {
+  return [complete](const models::YamlField& section, const JointUnits& units) {
+    Parameters p;
+    YamlReader reader(section, RadiansPer(units.angles()), ToString(units.angles()), &units);
+    p.Serialize(reader);
+    return complete ? complete(std::move(p)) : p;
+  };
+}
+
+// A law whose section is read through the field list of its Parameters.
+template <typename Parameters>
+Law Entry(std::string name, GravityKeys gravity, TypedMake<Parameters> make,
+          std::function<Parameters(Parameters)> complete = {}) {
+  return ParsedBy<Parameters>(std::move(name), gravity,
+                              ThroughFieldList<Parameters>(std::move(complete)), make);
+}
+
 constexpr GravityKeys kNone = GravityKeys::kNone;
 constexpr GravityKeys kOff = GravityKeys::kOffByDefault;
 constexpr GravityKeys kOn = GravityKeys::kOnByDefault;
 
 std::vector<Law> MakeLaws() {
+  const auto reyes = [](ReyesShape shape) {
+    return [shape](ReyesParameters read) { return Completed(shape, std::move(read)); };
+  };
   return {
-      Entry<PdParameters>("pd", kNone, ParsePd, MakePdGravity),
-      Entry<PdParameters>("pd-gravity", kOn, ParsePd, MakePdGravity),
-      Entry<PdDesiredGravityParameters>("pd-desired-gravity", kOn, ParsePdDesiredGravity,
-                                        MakePdDesiredGravity),
-      Entry<PidParameters>("pid", kOff, ParsePid, MakePid),
-      Entry<ReyesParameters>("reyes-tanh", kOn, std::bind_front(ParseReyes, ReyesShape::kTanh),
-                             MakeReyesFamily),
-      Entry<ReyesParameters>("reyes-sinh", kOn, std::bind_front(ParseReyes, ReyesShape::kSinh),
-                             MakeReyesFamily),
-      Entry<ReyesParameters>("reyes-atan", kOn, std::bind_front(ParseReyes, ReyesShape::kAtan),
-                             MakeReyesFamily),
-      Entry<ReyesSwitchingParameters>("reyes-switching", kOn, ParseReyesSwitching,
-                                      MakeReyesSwitching),
-      Entry<ReyesSwitchingTaskParameters>("reyes-switching-task", kOn, ParseReyesSwitchingTask,
-                                          MakeReyesSwitchingTask),
-      Entry<JacobianTransposeParameters>("jacobian-transpose", kOn, ParseJacobianTranspose,
-                                         MakeJacobianTranspose),
-      Entry<FuzzyPidParameters>("fuzzy-pid", kNone, ParseFuzzyPid, MakeFuzzyPid),
-      Entry<SummedPidParameters>("summed-pid", kOn, ParseSummedPid, MakeSummedPid),
+      Entry<PdParameters>("pd", kNone, MakePdGravity),
+      Entry<PdParameters>("pd-gravity", kOn, MakePdGravity),
+      Entry<PdDesiredGravityParameters>("pd-desired-gravity", kOn, MakePdDesiredGravity),
+      Entry<PidParameters>("pid", kOff, MakePid),
+      Entry<ReyesParameters>("reyes-tanh", kOn, MakeReyesFamily, reyes(ReyesShape::kTanh)),
+      Entry<ReyesParameters>("reyes-sinh", kOn, MakeReyesFamily, reyes(ReyesShape::kSinh)),
+      Entry<ReyesParameters>("reyes-atan", kOn, MakeReyesFamily, reyes(ReyesShape::kAtan)),
+      Entry<ReyesSwitchingParameters>("reyes-switching", kOn, MakeReyesSwitching),
+      Entry<ReyesSwitchingTaskParameters>("reyes-switching-task", kOn, MakeReyesSwitchingTask),
+      Entry<JacobianTransposeParameters>("jacobian-transpose", kOn, MakeJacobianTranspose),
+      // Their sections are lists of mappings whose rules depend on the position in the list
+      // (a fuzzy tuner per joint; a summed PID's later terms may have zero kp): their own
+      // parsers read them.
+      ParsedBy<FuzzyPidParameters>("fuzzy-pid", kNone, ParseFuzzyPid, MakeFuzzyPid),
+      ParsedBy<SummedPidParameters>("summed-pid", kOn, ParseSummedPid, MakeSummedPid),
   };
 }
 

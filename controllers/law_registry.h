@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// The control laws a config can name: one entry per `controller.type`, with the keys it reads
-/// (its parameters' field list) and the functions that parse its section and make its
-/// controller. ControllerTypes(),
+/// (its parameters' field list, which also reads them for every law but the fuzzy PID and the
+/// summed PID) and the functions that parse its section and make its controller.
+/// ControllerTypes(),
 /// ParseControllerSpec, MakeController and the law table of docs/config.md all follow this list.
 
 #include <functional>

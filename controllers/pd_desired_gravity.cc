@@ -23,11 +23,6 @@ void PdDesiredGravity::TorqueInto(const ControllerInput& input,
   if (gravity_model_) tau += models::Gravity(*gravity_model_, input.q_d);
 }
 
-PdDesiredGravityParameters ParsePdDesiredGravity(const models::YamlField& section,
-                                                 const JointUnits& units) {
-  return {ParsePd(section, units)};
-}
-
 std::unique_ptr<Controller> MakePdDesiredGravity(const PdDesiredGravityParameters& parameters,
                                                  const ControllerSpec& spec,
                                                  const models::RobotModel<double>& robot) {

@@ -40,10 +40,6 @@ class PdDesiredGravity final : public Controller {
   std::optional<models::RobotModel<double>> gravity_model_;
 };
 
-/// `kp` and `kv` of a `pd-desired-gravity` section, in SI. @throws InputError naming the key.
-PdDesiredGravityParameters ParsePdDesiredGravity(const models::YamlField& section,
-                                                 const JointUnits& units);
-
 /// The PdDesiredGravity of `spec` for `robot`, with ĝ when spec.gravity_compensation.
 std::unique_ptr<Controller> MakePdDesiredGravity(const PdDesiredGravityParameters& parameters,
                                                  const ControllerSpec& spec,

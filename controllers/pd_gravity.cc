@@ -4,9 +4,7 @@
 
 #include "controllers/controller_config.h"
 #include "controllers/gain_checks.h"
-#include "controllers/law_reading.h"
 #include "models/gravity.h"
-#include "models/yaml_values.h"
 
 namespace robocert::controllers {
 
@@ -48,13 +46,6 @@ void PdGravity::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::Vecto
 
 double PdGravity::Potential(const Eigen::VectorXd& q_tilde) const {
   return 0.5 * q_tilde.dot(parameters_.Kp.cwiseProduct(q_tilde));
-}
-
-PdParameters ParsePd(const models::YamlField& section, const JointUnits& units) {
-  PdParameters p;
-  p.Kp = ReadPerPosition(section.Required("kp"), units, "{e}/{p}", true);
-  p.Kv = ReadPerPosition(section.Required("kv"), units, "{e}·s/{p}", true);
-  return p;
 }
 
 std::unique_ptr<Controller> MakePdGravity(const PdParameters& parameters,

@@ -10,6 +10,7 @@
 #include "common/field_list.h"
 #include "common/violation.h"
 #include "controllers/controller.h"
+#include "controllers/gain_fields.h"
 #include "controllers/law_declarations.h"
 #include "models/robot_model.h"
 
@@ -20,14 +21,12 @@ struct PdParameters {
   Eigen::VectorXd Kp;  ///< proportional gains, Reyes et al. eq. (7) [N·m/rad], size n, > 0
   Eigen::VectorXd Kv;  ///< derivative (damping) gains [N·m·s/rad], size n, > 0
 
-  /// The field list (common/field_list.h) of the law's keys, in the order error messages list
-  /// them; units in the file's units ("angle": the config's angle unit).
+  /// The field list (common/field_list.h) of the law's keys, in the order they are read and
+  /// error messages list them; units in the file's units ("angle": the config's angle unit).
   template <typename Archive>
   void Serialize(Archive& a) {
-    a(Field{.name = "kp", .unit = "N·m/angle", .doc = "proportional gains K_p, one per joint, > 0"},
-      Kp);
-    a(Field{.name = "kv", .unit = "N·m·s/angle", .doc = "damping gains K_v, one per joint, > 0"},
-      Kv);
+    a(kProportionalGains, Kp);
+    a(kDampingGains, Kv);
   }
 };
 
@@ -69,9 +68,6 @@ class PdGravity final : public Controller {
   PdParameters parameters_;
   std::optional<models::RobotModel<double>> gravity_model_;
 };
-
-/// `kp` and `kv` of a `pd` or `pd-gravity` section, in SI. @throws InputError naming the key.
-PdParameters ParsePd(const models::YamlField& section, const JointUnits& units);
 
 /// The PdGravity of `spec` for `robot`, with ĝ when spec.gravity_compensation.
 std::unique_ptr<Controller> MakePdGravity(const PdParameters& parameters,

@@ -4,9 +4,7 @@
 
 #include "controllers/controller_config.h"
 #include "controllers/gain_checks.h"
-#include "controllers/law_reading.h"
 #include "models/gravity.h"
-#include "models/yaml_values.h"
 
 namespace robocert::controllers {
 
@@ -54,29 +52,6 @@ void Pid::TorqueInto(const ControllerInput& input, Eigen::Ref<Eigen::VectorXd> t
 void Pid::StateDerivativeInto(const ControllerInput& input,
                               Eigen::Ref<Eigen::VectorXd> z_dot) const {
   z_dot = input.q_d - input.q;
-}
-
-PidParameters ParsePidTerm(const models::YamlField& section, const JointUnits& units,
-                           bool require_ki) {
-  PidParameters p;
-  p.Kp = ReadPerPosition(section.Required("kp"), units, "{e}/{p}", true);
-  if (auto f = section.Optional("ki"); f || require_ki) {
-    p.Ki = ReadPerPosition(f ? *f : section.Required("ki"), units, "{e}/({p}·s)", false);
-  } else {
-    p.Ki = Eigen::VectorXd::Zero(units.size());
-  }
-  p.Kd = ReadPerPosition(section.Required("kd"), units, "{e}·s/{p}", false);
-  return p;
-}
-
-PidParameters ParsePid(const models::YamlField& section, const JointUnits& units) {
-  PidParameters p = ParsePidTerm(section, units, true);
-  if (auto f = section.Optional("form")) {
-    p.form = models::ReadChoice(*f, {"velocity-damping", "error-derivative"}) == "error-derivative"
-                 ? PidForm::kErrorDerivative
-                 : PidForm::kVelocityDamping;
-  }
-  return p;
 }
 
 std::unique_ptr<Controller> MakePid(const PidParameters& parameters, const ControllerSpec& spec,

@@ -5,11 +5,13 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "common/field_list.h"
 #include "common/violation.h"
 #include "controllers/controller.h"
+#include "controllers/gain_fields.h"
 #include "controllers/law_declarations.h"
 #include "models/robot_model.h"
 
@@ -24,6 +26,12 @@ enum class PidForm {
   kVelocityDamping,
 };
 
+inline constexpr EnumName<PidForm> kPidFormNames[] = {
+    {PidForm::kVelocityDamping, "velocity-damping"},
+    {PidForm::kErrorDerivative, "error-derivative"}};
+/// The words of PidForm in files ("velocity-damping", "error-derivative").
+constexpr std::span<const EnumName<PidForm>> Names(PidForm) { return kPidFormNames; }
+
 /// "error-derivative" or "velocity-damping".
 std::string ToString(PidForm form);
 
@@ -34,15 +42,16 @@ struct PidParameters {
   Eigen::VectorXd Kd;  ///< derivative gains Kd of Li–Yu, Kv of Meza [N·m·s/rad], size n, >= 0
   PidForm form{PidForm::kVelocityDamping};
 
-  /// The field list (common/field_list.h) of the law's keys, in the order error messages list
-  /// them; units in the file's units ("angle": the config's angle unit).
+  /// The field list (common/field_list.h) of the law's keys, in the order they are read and
+  /// error messages list them; units in the file's units ("angle": the config's angle unit).
   template <typename Archive>
   void Serialize(Archive& a) {
-    a(Field{.name = "kp", .unit = "N·m/angle", .doc = "proportional gains K_p, one per joint, > 0"},
-      Kp);
-    a(Field{.name = "ki", .unit = "N·m/(angle·s)", .doc = "integral gains, one per joint, >= 0"},
+    a(kProportionalGains, Kp);
+    a(GainList("ki", "N·m/(angle·s)", "integral gains, one per joint, >= 0", "gains in {e}/({p}·s)",
+               "gain in {e}/({p}·s)", Check::kNonNegative, Conversion::kPerPosition),
       Ki);
-    a(Field{.name = "kd", .unit = "N·m·s/angle", .doc = "derivative gains, one per joint, >= 0"},
+    a(GainList("kd", "N·m·s/angle", "derivative gains, one per joint, >= 0", "gains in {e}·s/{p}",
+               "gain in {e}·s/{p}", Check::kNonNegative, Conversion::kPerPosition),
       Kd);
     a(Field{.name = "form", .doc = "`velocity-damping` (default) or `error-derivative`"}, form);
   }
@@ -83,14 +92,6 @@ class Pid final : public Controller {
   PidParameters parameters_;
   std::optional<models::RobotModel<double>> gravity_model_;
 };
-
-/// A PID term's `kp`, `ki` and `kd`, in SI; a missing `ki` is 0 unless `require_ki`.
-/// @throws InputError naming the key.
-PidParameters ParsePidTerm(const models::YamlField& section, const JointUnits& units,
-                           bool require_ki);
-
-/// A `pid` section: its term and `form`, in SI. @throws InputError naming the key.
-PidParameters ParsePid(const models::YamlField& section, const JointUnits& units);
 
 /// The Pid of `spec` for `robot`, with ĝ when spec.gravity_compensation.
 std::unique_ptr<Controller> MakePid(const PidParameters& parameters, const ControllerSpec& spec,

@@ -4,7 +4,6 @@
 
 #include "controllers/controller_config.h"
 #include "controllers/gain_checks.h"
-#include "controllers/law_reading.h"
 #include "models/gravity.h"
 #include "models/yaml_reader.h"
 
@@ -56,16 +55,10 @@ Eigen::VectorXd ReyesFamily::TorqueBound() const {
   return (parameters_.Kp + parameters_.Kv) * ShapeBound(parameters_.shape);
 }
 
-ReyesParameters ParseReyes(ReyesShape shape, const models::YamlField& section,
-                           const JointUnits& units) {
-  ReyesParameters p;
-  p.shape = shape;
-  p.Kp = ReadEfforts(section.Required("kp"), units, "gains");
-  p.Kv = ReadEfforts(section.Required("kv"), units, "gains");
-  p.lambda = ReadPerPosition(section.Required("lambda"), units, "1/{p}", true);
-  p.lambda_v = p.lambda;
-  if (auto f = section.Optional("lambda_v")) p.lambda_v = ReadPerPosition(*f, units, "s/{p}", true);
-  return p;
+ReyesParameters Completed(ReyesShape shape, ReyesParameters read) {
+  read.shape = shape;
+  if (read.lambda_v.size() == 0) read.lambda_v = read.lambda;
+  return read;
 }
 
 std::unique_ptr<Controller> MakeReyesFamily(const ReyesParameters& parameters,

@@ -10,6 +10,7 @@
 #include "common/field_list.h"
 #include "common/violation.h"
 #include "controllers/controller.h"
+#include "controllers/gain_fields.h"
 #include "controllers/law_declarations.h"
 #include "controllers/reyes_shape.h"
 #include "models/robot_model.h"
@@ -29,15 +30,16 @@ struct ReyesParameters {
   /// the config's angle unit).
   template <typename Archive>
   void Serialize(Archive& a) {
-    a(Field{.name = "kp", .unit = "N·m", .doc = "amplitudes of K_p f(Λ q̃), one per joint, > 0"},
+    a(GainList("kp", "N·m", "amplitudes of K_p f(Λ q̃), one per joint, > 0", "gains in {e}",
+               "gain in {e}"),
       Kp);
-    a(Field{.name = "kv", .unit = "N·m", .doc = "amplitudes of K_v f(Λ_v q̇), one per joint, > 0"},
-      Kv);
-    a(Field{.name = "lambda", .unit = "1/angle", .doc = "scalings Λ of q̃, one per joint, > 0"},
+    a(kShapedDampingAmplitudes, Kv);
+    a(GainList("lambda", "1/angle", "scalings Λ of q̃, one per joint, > 0", "gains in 1/{p}",
+               "gain in 1/{p}", Check::kPositive, Conversion::kPerPosition),
       lambda);
-    a(Field{.name = "lambda_v",
-            .unit = "s/angle",
-            .doc = "scalings Λ_v of q̇, one per joint, > 0; default `lambda`"},
+    a(Optional(GainList("lambda_v", "s/angle",
+                        "scalings Λ_v of q̇, one per joint, > 0; default `lambda`", "gains in s/{p}",
+                        "gain in s/{p}", Check::kPositive, Conversion::kPerPosition)),
       lambda_v);
   }
 };
@@ -81,10 +83,10 @@ class ReyesFamily final : public Controller {
   std::optional<models::RobotModel<double>> gravity_model_;
 };
 
-/// A `reyes-tanh`, `reyes-sinh` or `reyes-atan` section (the `shape` of its type), in SI.
-/// @throws InputError naming the key.
-ReyesParameters ParseReyes(ReyesShape shape, const models::YamlField& section,
-                           const JointUnits& units);
+/// The parameters of a `reyes-tanh`, `reyes-sinh` or `reyes-atan` section as its field list
+/// read them, completed: the `shape` of its type, and Λ_v = Λ when the section has no
+/// `lambda_v`.
+ReyesParameters Completed(ReyesShape shape, ReyesParameters read);
 
 /// The ReyesFamily of `spec` for `robot`, with ĝ when spec.gravity_compensation.
 std::unique_ptr<Controller> MakeReyesFamily(const ReyesParameters& parameters,

@@ -5,7 +5,10 @@
 /// U = Σ (k_pi/λ_i) F(λ_i q̃_i).
 
 #include <cmath>
+#include <span>
 #include <string>
+
+#include "common/field_list.h"
 
 namespace robocert::controllers {
 
@@ -17,6 +20,11 @@ enum class ReyesShape {
   kAtan,  ///< f = arctan, F = x arctan x − ½ ln(1 + x²); |f| < π/2 (eq. (9)). The paper writes
           ///< q_i where q̃_i is meant in the potential (errata, Reyes 3).
 };
+
+inline constexpr EnumName<ReyesShape> kReyesShapeNames[] = {
+    {ReyesShape::kTanh, "tanh"}, {ReyesShape::kSinh, "sinh"}, {ReyesShape::kAtan, "atan"}};
+/// The words of ReyesShape in files ("tanh", "sinh", "atan").
+constexpr std::span<const EnumName<ReyesShape>> Names(ReyesShape) { return kReyesShapeNames; }
 
 /// "tanh", "sinh" or "atan".
 std::string ToString(ReyesShape shape);

@@ -5,11 +5,9 @@
 
 #include "controllers/controller_config.h"
 #include "controllers/gain_checks.h"
-#include "controllers/law_reading.h"
 #include "controllers/reyes_shape.h"
 #include "models/gravity.h"
 #include "models/kinematics.h"
-#include "models/yaml_values.h"
 
 namespace robocert::controllers {
 namespace {
@@ -134,31 +132,10 @@ double ReyesSwitchingTaskSpace::Potential(const Eigen::VectorXd& q,
   return U;
 }
 
-ReyesSwitchingParameters ParseReyesSwitching(const models::YamlField& section,
-                                             const JointUnits& units) {
-  ReyesSwitchingParameters p;
-  p.Kp = ReadEfforts(section.Required("kp"), units, "gains");
-  p.Kv = ReadPerPosition(section.Required("kv"), units, "{e}·s/{p}", true);
-  p.lambda = ReadPerPosition(section.Required("lambda"), units, "1/{p}", true);
-  p.sigma = ReadEfforts(section.Required("sigma"), units, "switching levels");
-  return p;
-}
-
 std::unique_ptr<Controller> MakeReyesSwitching(const ReyesSwitchingParameters& parameters,
                                                const ControllerSpec& spec,
                                                const models::RobotModel<double>& robot) {
   return std::make_unique<ReyesSwitching>(parameters, GravityEstimate(spec, robot), robot.dof());
-}
-
-ReyesSwitchingTaskParameters ParseReyesSwitchingTask(const models::YamlField& section,
-                                                     const JointUnits& units) {
-  ReyesSwitchingTaskParameters p;
-  p.Kp = ReadPerAxis(section.Required("kp"), "task-space gains in N");
-  p.lambda = ReadPerAxis(section.Required("lambda"), "task-space scalings in 1/m");
-  p.sigma = ReadPerAxis(section.Required("sigma"), "switching levels in N");
-  p.Kv = ReadPerPosition(section.Required("kv"), units, "{e}·s/{p}", true);
-  p.target = ReadTarget(section);
-  return p;
 }
 
 std::unique_ptr<Controller> MakeReyesSwitchingTask(const ReyesSwitchingTaskParameters& parameters,

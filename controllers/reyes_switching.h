@@ -12,6 +12,7 @@
 #include "common/field_list.h"
 #include "common/violation.h"
 #include "controllers/controller.h"
+#include "controllers/gain_fields.h"
 #include "controllers/law_declarations.h"
 #include "models/robot_model.h"
 
@@ -28,15 +29,15 @@ struct ReyesSwitchingParameters {
   /// them; units in the file's units ("angle": the config's angle unit).
   template <typename Archive>
   void Serialize(Archive& a) {
-    a(Field{.name = "kp",
-            .unit = "N·m",
-            .doc = "amplitudes of the switching f, one per joint, > 0"},
+    a(GainList("kp", "N·m", "amplitudes of the switching f, one per joint, > 0", "gains in {e}",
+               "gain in {e}"),
       Kp);
-    a(Field{.name = "kv", .unit = "N·m·s/angle", .doc = "damping gains K_v, one per joint, > 0"},
-      Kv);
-    a(Field{.name = "lambda", .unit = "1/angle", .doc = "scalings of q̃, one per joint, > 0"},
+    a(kDampingGains, Kv);
+    a(GainList("lambda", "1/angle", "scalings of q̃, one per joint, > 0", "gains in 1/{p}",
+               "gain in 1/{p}", Check::kPositive, Conversion::kPerPosition),
       lambda);
-    a(Field{.name = "sigma", .unit = "N·m", .doc = "switching levels σ, one per joint, > 0"},
+    a(GainList("sigma", "N·m", "switching levels σ, one per joint, > 0", "switching levels in {e}",
+               "switching level in {e}"),
       sigma);
   }
 };
@@ -80,13 +81,13 @@ struct ReyesSwitchingTaskParameters {
   /// them; units in the file's units ("angle": the config's angle unit).
   template <typename Archive>
   void Serialize(Archive& a) {
-    a(Field{.name = "kp", .unit = "N", .doc = "amplitudes per base axis x, y, z, > 0"}, Kp);
-    a(Field{.name = "lambda", .unit = "1/m", .doc = "scalings of x̃ per base axis, > 0"}, lambda);
-    a(Field{.name = "sigma", .unit = "N", .doc = "switching levels σ per base axis, > 0"}, sigma);
-    a(Field{.name = "kv", .unit = "N·m·s/angle", .doc = "damping gains K_v, one per joint, > 0"},
-      Kv);
-    a(Field{.name = "target", .unit = "m", .doc = "the tool-point target x_d (3); default x(q_d)"},
-      target);
+    a(kTaskSpaceAmplitudes, Kp);
+    a(kTaskSpaceScalings, lambda);
+    a(GainList("sigma", "N", "switching levels σ per base axis, > 0",
+               "switching levels in N (x, y, z)", "switching level in N (x, y, z)"),
+      sigma);
+    a(kDampingGains, Kv);
+    a(kToolPointTarget, target);
   }
 };
 
@@ -122,18 +123,10 @@ class ReyesSwitchingTaskSpace final : public Controller {
   bool gravity_compensation_;
 };
 
-/// A `reyes-switching` section, in SI. @throws InputError naming the key.
-ReyesSwitchingParameters ParseReyesSwitching(const models::YamlField& section,
-                                             const JointUnits& units);
-
 /// The ReyesSwitching of `spec` for `robot`, with ĝ when spec.gravity_compensation.
 std::unique_ptr<Controller> MakeReyesSwitching(const ReyesSwitchingParameters& parameters,
                                                const ControllerSpec& spec,
                                                const models::RobotModel<double>& robot);
-
-/// A `reyes-switching-task` section, in SI. @throws InputError naming the key.
-ReyesSwitchingTaskParameters ParseReyesSwitchingTask(const models::YamlField& section,
-                                                     const JointUnits& units);
 
 /// The ReyesSwitchingTaskSpace of `spec`, with the kinematics (and ĝ) of `robot` changed by
 /// spec.gravity_model.

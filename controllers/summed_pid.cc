@@ -79,6 +79,23 @@ void SummedPid::StateDerivativeInto(const ControllerInput& input,
   z_dot = input.q_d - input.q;
 }
 
+namespace {
+
+// The first term's `kp` (> 0), `ki` (0 when absent) and `kd`, in SI.
+PidParameters ReadFirstTerm(const models::YamlField& section, const JointUnits& units) {
+  PidParameters p;
+  p.Kp = ReadPerPosition(section.Required("kp"), units, "{e}/{p}", true);
+  if (auto f = section.Optional("ki")) {
+    p.Ki = ReadPerPosition(*f, units, "{e}/({p}·s)", false);
+  } else {
+    p.Ki = Eigen::VectorXd::Zero(units.size());
+  }
+  p.Kd = ReadPerPosition(section.Required("kd"), units, "{e}·s/{p}", false);
+  return p;
+}
+
+}  // namespace
+
 SummedPidParameters ParseSummedPid(const models::YamlField& section, const JointUnits& units) {
   SummedPidParameters p;
   for (const models::YamlField& term : section.Required("terms").Elements(1)) {
@@ -86,7 +103,7 @@ SummedPidParameters ParseSummedPid(const models::YamlField& section, const Joint
     if (auto f = term.Optional("name")) f->String("a name such as PD0");
     PidParameters t;
     if (p.terms.empty()) {
-      t = ParsePidTerm(term, units, false);
+      t = ReadFirstTerm(term, units);
     } else {  // see Validate: a later term's kp may be 0 on some joints
       t.Kp = ReadPerPosition(term.Required("kp"), units, "{e}/{p}", false);
       t.Ki = term.Has("ki") ? ReadPerPosition(term.Required("ki"), units, "{e}/({p}·s)", false)

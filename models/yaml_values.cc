@@ -1,6 +1,5 @@
 #include "models/yaml_values.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,14 +22,6 @@ std::string Signed(bool strictly_positive, const std::string& what) {
   return (strictly_positive ? "a positive " : "a non-negative ") + noun;
 }
 
-// "gain in N·m/rad" from "gains in N·m/rad": what one element of a list of `what` is.
-std::string Singular(const std::string& what) {
-  // The head noun of "viscous coefficients in N·m·s/deg" ends the phrase before its unit.
-  const std::size_t end = std::min({what.find(" in "), what.find(" ("), what.size()});
-  if (end > 1 && what[end - 1] == 's') return what.substr(0, end - 1) + what.substr(end);
-  return what;
-}
-
 }  // namespace
 
 Eigen::VectorXd ReadVector(const models::YamlField& field, int n, const std::string& what) {
@@ -43,12 +34,12 @@ Eigen::VectorXd ReadVector(const models::YamlField& field, int n, const std::str
 }
 
 Eigen::VectorXd ReadGains(const models::YamlField& field, int n, const std::string& what,
-                          bool strictly_positive) {
+                          const std::string& element, bool strictly_positive) {
   Eigen::VectorXd v = ReadVector(field, n, what);
   const std::vector<models::YamlField> elements = field.Elements();
   for (int i = 0; i < n; ++i) {
     if (strictly_positive ? !(v[i] > 0.0) : !(v[i] >= 0.0)) {
-      elements[i].Fail(Signed(strictly_positive, Singular(what)), elements[i].Describe());
+      elements[i].Fail(Signed(strictly_positive, element), elements[i].Describe());
     }
   }
   return v;

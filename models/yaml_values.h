@@ -16,9 +16,10 @@ namespace robocert::models {
 
 /// A list of exactly n finite numbers; `what` says what they are ("gains in N·m/deg").
 Eigen::VectorXd ReadVector(const models::YamlField& field, int n, const std::string& what);
-/// A list of exactly n gains, each > 0 (`strictly_positive`) or >= 0.
+/// A list of exactly n gains, each > 0 (`strictly_positive`) or >= 0; `element` says what one
+/// of them is ("gain in N·m/deg" of a list of "gains in N·m/deg").
 Eigen::VectorXd ReadGains(const models::YamlField& field, int n, const std::string& what,
-                          bool strictly_positive);
+                          const std::string& element, bool strictly_positive);
 /// One finite number > 0 (`strictly_positive`) or >= 0.
 double ReadNonNegative(const models::YamlField& field, const std::string& what,
                        bool strictly_positive);

@@ -68,6 +68,7 @@ struct PlantFriction {
             .unit = "N·m·s/angle",
             .doc = "b, one per joint (N·s/m on a prismatic joint)",
             .expected = "viscous coefficients in {e}·s/{p}",
+            .element = "viscous coefficient in {e}·s/{p}",
             .check = Check::kNonNegative,
             .per_position = true},
       viscous);
@@ -75,6 +76,7 @@ struct PlantFriction {
             .unit = "N·m",
             .doc = "f_c, one per joint (N on a prismatic joint)",
             .expected = "levels of Coulomb friction in {e}",
+            .element = "level of Coulomb friction in {e}",
             .check = Check::kNonNegative},
       coulomb);
     a(Field{.name = "coulomb_velocity_scale",

@@ -264,9 +264,9 @@ TEST(Config, BadGainsOfEveryLawGiveTheirExactMessage) {
       {true, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [-1, 1]}",
        "test.yaml: controller.kv[0]: expected a positive gain in N·m·s/deg (N·s/m for prismatic joints), got -1 (line 3)"},
       {true, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
-       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative levels of Coulomb friction in N·m (N for prismatic joints), got -1 (line 4)"},
+       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb friction in N·m (N for prismatic joints), got -1 (line 4)"},
       {false, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
-       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative levels of Coulomb friction in N·m, got -1 (line 4)"},
+       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb friction in N·m, got -1 (line 4)"},
       {false, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {viscous: [1, -1]}}",
        "test.yaml: simulation.friction.viscous[1]: expected a non-negative viscous coefficient in N·m·s/deg, got -1 (line 4)"},
   };

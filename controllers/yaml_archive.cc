@@ -1,22 +1,28 @@
-#include "config/yaml_archive.h"
+#include "controllers/yaml_archive.h"
 
 #include <stdexcept>
 
 namespace robocert {
 
-std::string YamlReader::Expected(const Field& field) const {
-  std::string expected(field.expected);
-  if (const std::size_t at = expected.find("{angle}"); at != std::string::npos)
-    expected.replace(at, 7, angle_);
-  return expected;
+std::string YamlReader::InUnits(std::string_view text) const {
+  std::string out(text);
+  if (const std::size_t at = out.find("{angle}"); at != std::string::npos)
+    out.replace(at, 7, angle_);
+  return out;
 }
 
 void YamlReader::Read(const models::YamlField& node, const Field& field,
                       Eigen::VectorXd& value) const {
   if (joints_ == nullptr) throw std::logic_error("YamlReader: values per joint need the joints");
   value = models::ReadGains(node, joints_->size(), joints_->Describe(Expected(field)),
-                            field.check == Check::kPositive);
+                            joints_->Describe(Element(field)), field.check == Check::kPositive);
   if (field.per_position) value = joints_->PerPositionToSi(value);
+}
+
+void YamlReader::Read(const models::YamlField& node, const Field& field,
+                      Eigen::Vector3d& value) const {
+  value = models::ReadGains(node, 3, Expected(field), Element(field),
+                            field.check == Check::kPositive);
 }
 
 double YamlReader::Number(const models::YamlField& node, const Field& field) const {
