@@ -1,8 +1,8 @@
 /// `robocert certify CONFIG [--json FILE] [--junit FILE] [--report DIR] [--rel-gap G]
 /// [--time-limit S] [--max-boxes N] [--no-cache | --cache-dir DIR --cache-read-only]`: the
-/// verdict of the stability theorem that covers the config's controller (proofs/certificate.h). Exit 0 certified, 1 rejected
-/// or refuted, 2 bad input, 3 inconclusive. The record and the report are built in reports/; this
-/// file parses the arguments and writes the files.
+/// verdict of the stability theorem that covers the config's controller (proofs/certificate.h).
+/// Exit 0 certified, 1 rejected or refuted, 2 bad input, 3 inconclusive. The record and the report
+/// are built in reports/; this file parses the arguments and writes the files.
 
 #include <chrono>
 #include <cmath>

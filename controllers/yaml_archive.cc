@@ -21,8 +21,8 @@ void YamlReader::Read(const models::YamlField& node, const Field& field,
 
 void YamlReader::Read(const models::YamlField& node, const Field& field,
                       Eigen::Vector3d& value) const {
-  value = models::ReadGains(node, 3, Expected(field), Element(field),
-                            field.check == Check::kPositive);
+  value =
+      models::ReadGains(node, 3, Expected(field), Element(field), field.check == Check::kPositive);
 }
 
 double YamlReader::Number(const models::YamlField& node, const Field& field) const {

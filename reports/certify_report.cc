@@ -593,13 +593,11 @@ Validity Validate(const ReportOptions& o) {
   if (o.basin_grid < 3 || o.basin_grid > 401)
     return Violation{"--report-grid", std::to_string(o.basin_grid), "in 3..401"};
   if (!(o.basin_range > 0.0) || !std::isfinite(o.basin_range))
-    return Violation{"--report-range-deg", Printed(o.basin_range * kDeg),
-                     "a finite angle > 0"};
+    return Violation{"--report-range-deg", Printed(o.basin_range * kDeg), "a finite angle > 0"};
   if (!(o.basin_horizon >= 0.0) || !std::isfinite(o.basin_horizon))
     return Violation{"--report-horizon", Printed(o.basin_horizon),
                      "a finite time > 0 s (0: from the slowest mode)"};
-  if (o.zoom_points < 3)
-    return Violation{"zoom_points", std::to_string(o.zoom_points), ">= 3"};
+  if (o.zoom_points < 3) return Violation{"zoom_points", std::to_string(o.zoom_points), ">= 3"};
   if (o.threads < 0) return Violation{"--threads", std::to_string(o.threads), ">= 0"};
   return std::nullopt;
 }

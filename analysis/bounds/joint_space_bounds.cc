@@ -372,11 +372,9 @@ Validity Validate(const BoundsOptions& options) {
     return Violation{"bounds.rel_gap", Number(options.rel_gap), "> 0 and < 1"};
   if (!(options.time_limit > 0.0) || std::isnan(options.time_limit))
     return Violation{"bounds.time_limit", Number(options.time_limit), "> 0 seconds"};
-  if (options.starts < 1)
-    return Violation{"bounds.starts", std::to_string(options.starts), ">= 1"};
+  if (options.starts < 1) return Violation{"bounds.starts", std::to_string(options.starts), ">= 1"};
   if (options.screening_points < 0)
-    return Violation{"bounds.screening_points", std::to_string(options.screening_points),
-                     ">= 0"};
+    return Violation{"bounds.screening_points", std::to_string(options.screening_points), ">= 0"};
   if (options.threads < 1)
     return Violation{"bounds.threads", std::to_string(options.threads), ">= 1"};
   if (options.max_boxes < 0)

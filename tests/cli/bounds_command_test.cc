@@ -109,8 +109,7 @@ TEST_F(BoundsCommand, BoxBudgetExitsThreeWithSoundButLooseBounds) {
   // bounds stay sound. data/robots/cicese-2dof.yaml: max |g_1| = (m1 lc1 + m2 l1 + m2 lc2) g0
   // at q1 = π/2, q2 = 0 [N·m].
   const double max_g1 = (23.902 * 0.091 + 3.880 * 0.45 + 3.880 * 0.048) * 9.81;
-  const auto result =
-      RunCli("bounds cicese-2dof --json --no-cache --rel-gap 1e-12 --max-boxes 10");
+  const auto result = RunCli("bounds cicese-2dof --json --no-cache --rel-gap 1e-12 --max-boxes 10");
   ASSERT_EQ(result.exit_code, 3) << result.err;
   const nlohmann::json b = nlohmann::json::parse(result.out);
   EXPECT_FALSE(b["time_limit_hit"].get<bool>());

@@ -166,7 +166,8 @@ TEST(Config, BadGainsOfEveryLawGiveTheirExactMessage) {
       {false, "{type: pd-gravity, kv: [1, 1]}",
        "test.yaml: controller.kp: expected the required key \"kp\", got none (line 3)"},
       {false, "{type: pd-gravity, kp: [1], kv: [1, 1]}",
-       "test.yaml: controller.kp: expected a list of 2 gains in N·m/deg (one per joint), got a list of 1 (line 3)"},
+       "test.yaml: controller.kp: expected a list of 2 gains in N·m/deg (one per joint), got a "
+       "list of 1 (line 3)"},
       {false, "{type: pd-gravity, kp: [1, -1], kv: [1, 1]}",
        "test.yaml: controller.kp[1]: expected a positive gain in N·m/deg, got -1 (line 3)"},
       {false, "{type: pd-gravity, kp: [1, x], kv: [1, 1]}",
@@ -184,15 +185,18 @@ TEST(Config, BadGainsOfEveryLawGiveTheirExactMessage) {
       {false, "{type: pid, kp: [1, 1], ki: [1, -1], kd: [1, 1]}",
        "test.yaml: controller.ki[1]: expected a non-negative gain in N·m/(deg·s), got -1 (line 3)"},
       {false, "{type: pid, kp: [1, 1], ki: [1, 1], kd: [1]}",
-       "test.yaml: controller.kd: expected a list of 2 gains in N·m·s/deg (one per joint), got a list of 1 (line 3)"},
+       "test.yaml: controller.kd: expected a list of 2 gains in N·m·s/deg (one per joint), got a "
+       "list of 1 (line 3)"},
       {false, "{type: pid, kp: [1, 1], ki: [1, 1], kd: [-1, 1]}",
        "test.yaml: controller.kd[0]: expected a non-negative gain in N·m·s/deg, got -1 (line 3)"},
       {false, "{type: pid, kp: [0, 1], ki: [1, 1], kd: [1, 1]}",
        "test.yaml: controller.kp[0]: expected a positive gain in N·m/deg, got 0 (line 3)"},
       {false, "{type: pid, kp: [1, 1], ki: [1, 1], kd: [1, 1], form: bogus}",
-       "test.yaml: controller.form: expected one of velocity-damping, error-derivative, got \"bogus\" (line 3)"},
+       "test.yaml: controller.form: expected one of velocity-damping, error-derivative, got "
+       "\"bogus\" (line 3)"},
       {false, "{type: pid, kp: [1, 1], ki: [1, 1], kd: [1, 1], form: 3}",
-       "test.yaml: controller.form: expected one of velocity-damping, error-derivative, got \"3\" (line 3)"},
+       "test.yaml: controller.form: expected one of velocity-damping, error-derivative, got \"3\" "
+       "(line 3)"},
       {false, "{type: reyes-tanh, kp: [1, -1], kv: [1, 1], lambda: [1, 1]}",
        "test.yaml: controller.kp[1]: expected a positive gain in N·m, got -1 (line 3)"},
       {false, "{type: reyes-tanh, kp: [1, 1], kv: [1, 1]}",
@@ -200,82 +204,135 @@ TEST(Config, BadGainsOfEveryLawGiveTheirExactMessage) {
       {false, "{type: reyes-tanh, kp: [1, 1], kv: [1, 1], lambda: [1, 1], lambda_v: [1, -2]}",
        "test.yaml: controller.lambda_v[1]: expected a positive gain in s/deg, got -2 (line 3)"},
       {false, "{type: reyes-atan, kp: [1, 1], kv: [1], lambda: [1, 1]}",
-       "test.yaml: controller.kv: expected a list of 2 gains in N·m (one per joint), got a list of 1 (line 3)"},
+       "test.yaml: controller.kv: expected a list of 2 gains in N·m (one per joint), got a list of "
+       "1 (line 3)"},
       {false, "{type: reyes-sinh, kp: [1, 1], kv: [1, 1], lambda: [0, 1]}",
        "test.yaml: controller.lambda[0]: expected a positive gain in 1/deg, got 0 (line 3)"},
       {false, "{type: reyes-switching, kp: [1, 1], kv: [1, 1], lambda: [1, 1], sigma: [1, -1]}",
-       "test.yaml: controller.sigma[1]: expected a positive switching level in N·m, got -1 (line 3)"},
+       "test.yaml: controller.sigma[1]: expected a positive switching level in N·m, got -1 (line "
+       "3)"},
       {false, "{type: reyes-switching, kp: [1, 1], kv: [1, 1], lambda: [-1, 1], sigma: [1, 1]}",
        "test.yaml: controller.lambda[0]: expected a positive gain in 1/deg, got -1 (line 3)"},
       {false, "{type: reyes-switching, kp: [1, 1], kv: [1, -1], lambda: [1, 1], sigma: [1, 1]}",
        "test.yaml: controller.kv[1]: expected a positive gain in N·m·s/deg, got -1 (line 3)"},
       {false, "{type: reyes-switching, kp: [-1, 1], kv: [1, 1], lambda: [1, 1], sigma: [1, 1]}",
        "test.yaml: controller.kp[0]: expected a positive gain in N·m, got -1 (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 2], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, 1]}",
-       "test.yaml: controller.kp: expected a list of 3 task-space gains in N (x, y, z) (one per joint), got a list of 2 (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, -1, 1], sigma: [1, 1, 1], kv: [1, 1]}",
-       "test.yaml: controller.lambda[1]: expected a positive task-space scaling in 1/m (x, y, z), got -1 (line 3)"},
+      {false,
+       "{type: reyes-switching-task, kp: [1, 2], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, 1]}",
+       "test.yaml: controller.kp: expected a list of 3 task-space gains in N (x, y, z) (one per "
+       "joint), got a list of 2 (line 3)"},
+      {false,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, -1, 1], sigma: [1, 1, 1], kv: [1, "
+       "1]}",
+       "test.yaml: controller.lambda[1]: expected a positive task-space scaling in 1/m (x, y, z), "
+       "got -1 (line 3)"},
       {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1]}",
        "test.yaml: controller.sigma: expected the required key \"sigma\", got none (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, -1], kv: [1, 1]}",
-       "test.yaml: controller.sigma[2]: expected a positive switching level in N (x, y, z), got -1 (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, -1]}",
+      {false,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, -1], kv: [1, "
+       "1]}",
+       "test.yaml: controller.sigma[2]: expected a positive switching level in N (x, y, z), got -1 "
+       "(line 3)"},
+      {false,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, "
+       "-1]}",
        "test.yaml: controller.kv[1]: expected a positive gain in N·m·s/deg, got -1 (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, 1], target: [1, 2]}",
-       "test.yaml: controller.target: expected a list of 3: a tool-point target in m, got a list of 2 (line 3)"},
-      {false, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, 1], target: [a, 0, 0]}",
+      {false,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, "
+       "1], target: [1, 2]}",
+       "test.yaml: controller.target: expected a list of 3: a tool-point target in m, got a list "
+       "of 2 (line 3)"},
+      {false,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [1, "
+       "1], target: [a, 0, 0]}",
        "test.yaml: controller.target[0]: expected a tool-point target in m, got a (line 3)"},
-      {false, "{type: jacobian-transpose, shape: cosh, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, 1]}",
+      {false,
+       "{type: jacobian-transpose, shape: cosh, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], "
+       "lambda_v: [1, 1]}",
        "test.yaml: controller.shape: expected one of tanh, sinh, atan, got \"cosh\" (line 3)"},
-      {false, "{type: jacobian-transpose, kp: [1, -1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, 1]}",
-       "test.yaml: controller.kp[1]: expected a positive task-space gain in N (x, y, z), got -1 (line 3)"},
-      {false, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [0, 1, 1], kv: [1, 1], lambda_v: [1, 1]}",
-       "test.yaml: controller.lambda[0]: expected a positive task-space scaling in 1/m (x, y, z), got 0 (line 3)"},
-      {false, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, -1], lambda_v: [1, 1]}",
+      {false,
+       "{type: jacobian-transpose, kp: [1, -1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, "
+       "1]}",
+       "test.yaml: controller.kp[1]: expected a positive task-space gain in N (x, y, z), got -1 "
+       "(line 3)"},
+      {false,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [0, 1, 1], kv: [1, 1], lambda_v: [1, 1]}",
+       "test.yaml: controller.lambda[0]: expected a positive task-space scaling in 1/m (x, y, z), "
+       "got 0 (line 3)"},
+      {false,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, -1], lambda_v: [1, "
+       "1]}",
        "test.yaml: controller.kv[1]: expected a positive gain in N·m, got -1 (line 3)"},
-      {false, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, -1]}",
+      {false,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, "
+       "-1]}",
        "test.yaml: controller.lambda_v[1]: expected a positive gain in s/deg, got -1 (line 3)"},
       {false, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1]}",
        "test.yaml: controller.lambda_v: expected the required key \"lambda_v\", got none (line 3)"},
-      {false, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, 1], target: [1]}",
-       "test.yaml: controller.target: expected a list of 3: a tool-point target in m, got a list of 1 (line 3)"},
+      {false,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [1, 1], "
+       "target: [1]}",
+       "test.yaml: controller.target: expected a list of 3: a tool-point target in m, got a list "
+       "of 1 (line 3)"},
       {false, "{type: summed-pid, terms: [{kp: [1, -1], kd: [1, 1]}]}",
-       "test.yaml: controller.terms[0].kp[1]: expected a positive gain in N·m/deg, got -1 (line 3)"},
+       "test.yaml: controller.terms[0].kp[1]: expected a positive gain in N·m/deg, got -1 (line "
+       "3)"},
       {false, "{type: summed-pid, terms: [{kp: [1, 1], ki: [-1, 1], kd: [1, 1]}]}",
-       "test.yaml: controller.terms[0].ki[0]: expected a non-negative gain in N·m/(deg·s), got -1 (line 3)"},
+       "test.yaml: controller.terms[0].ki[0]: expected a non-negative gain in N·m/(deg·s), got -1 "
+       "(line 3)"},
       {false, "{type: summed-pid, terms: [{kp: [1, 1]}]}",
        "test.yaml: controller.terms[0].kd: expected the required key \"kd\", got none (line 3)"},
       {false, "{type: summed-pid, terms: []}",
        "test.yaml: controller.terms: expected a list of at least 1, got a list of 0 (line 3)"},
       {true, "{type: pd-gravity, kp: [-1, 1], kv: [1, 1]}",
-       "test.yaml: controller.kp[0]: expected a positive gain in N·m/deg (N/m for prismatic joints), got -1 (line 3)"},
+       "test.yaml: controller.kp[0]: expected a positive gain in N·m/deg (N/m for prismatic "
+       "joints), got -1 (line 3)"},
       {true, "{type: pid, kp: [1, 1], ki: [-1, 1], kd: [1, 1]}",
-       "test.yaml: controller.ki[0]: expected a non-negative gain in N·m/(deg·s) (N/(m·s) for prismatic joints), got -1 (line 3)"},
+       "test.yaml: controller.ki[0]: expected a non-negative gain in N·m/(deg·s) (N/(m·s) for "
+       "prismatic joints), got -1 (line 3)"},
       {true, "{type: reyes-tanh, kp: [1, 1], kv: [1, 1], lambda: [-1, 1]}",
-       "test.yaml: controller.lambda[0]: expected a positive gain in 1/deg (1/m for prismatic joints), got -1 (line 3)"},
+       "test.yaml: controller.lambda[0]: expected a positive gain in 1/deg (1/m for prismatic "
+       "joints), got -1 (line 3)"},
       {true, "{type: reyes-tanh, kp: [-1, 1], kv: [1, 1], lambda: [1, 1]}",
-       "test.yaml: controller.kp[0]: expected a positive gain in N·m (N for prismatic joints), got -1 (line 3)"},
+       "test.yaml: controller.kp[0]: expected a positive gain in N·m (N for prismatic joints), got "
+       "-1 (line 3)"},
       {true, "{type: reyes-switching, kp: [1, 1], kv: [1, 1], lambda: [1, 1], sigma: [-1, 1]}",
-       "test.yaml: controller.sigma[0]: expected a positive switching level in N·m (N for prismatic joints), got -1 (line 3)"},
-      {true, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [-1, 1], lambda_v: [1, 1]}",
-       "test.yaml: controller.kv[0]: expected a positive gain in N·m (N for prismatic joints), got -1 (line 3)"},
-      {true, "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [-1, 1]}",
-       "test.yaml: controller.lambda_v[0]: expected a positive gain in s/deg (s/m for prismatic joints), got -1 (line 3)"},
-      {true, "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [-1, 1]}",
-       "test.yaml: controller.kv[0]: expected a positive gain in N·m·s/deg (N·s/m for prismatic joints), got -1 (line 3)"},
-      {true, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
-       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb friction in N·m (N for prismatic joints), got -1 (line 4)"},
-      {false, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
-       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb friction in N·m, got -1 (line 4)"},
-      {false, "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {viscous: [1, -1]}}",
-       "test.yaml: simulation.friction.viscous[1]: expected a non-negative viscous coefficient in N·m·s/deg, got -1 (line 4)"},
+       "test.yaml: controller.sigma[0]: expected a positive switching level in N·m (N for "
+       "prismatic joints), got -1 (line 3)"},
+      {true,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [-1, 1], lambda_v: [1, "
+       "1]}",
+       "test.yaml: controller.kv[0]: expected a positive gain in N·m (N for prismatic joints), got "
+       "-1 (line 3)"},
+      {true,
+       "{type: jacobian-transpose, kp: [1, 1, 1], lambda: [1, 1, 1], kv: [1, 1], lambda_v: [-1, "
+       "1]}",
+       "test.yaml: controller.lambda_v[0]: expected a positive gain in s/deg (s/m for prismatic "
+       "joints), got -1 (line 3)"},
+      {true,
+       "{type: reyes-switching-task, kp: [1, 1, 1], lambda: [1, 1, 1], sigma: [1, 1, 1], kv: [-1, "
+       "1]}",
+       "test.yaml: controller.kv[0]: expected a positive gain in N·m·s/deg (N·s/m for prismatic "
+       "joints), got -1 (line 3)"},
+      {true,
+       "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
+       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb "
+       "friction in N·m (N for prismatic joints), got -1 (line 4)"},
+      {false,
+       "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {coulomb: [1, -1]}}",
+       "test.yaml: simulation.friction.coulomb[1]: expected a non-negative level of Coulomb "
+       "friction in N·m, got -1 (line 4)"},
+      {false,
+       "{type: pd-gravity, kp: [1, 1], kv: [1, 1]}\nsimulation: {friction: {viscous: [1, -1]}}",
+       "test.yaml: simulation.friction.viscous[1]: expected a non-negative viscous coefficient in "
+       "N·m·s/deg, got -1 (line 4)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.controller);
-    const std::string text = std::string("robot: ") +
-                             (c.prismatic ? "lift_arm.yaml" : "cicese-2dof") +
-                             "\nunits: deg\ncontroller: " + c.controller + "\ntask: {setpoint: " +
-                             (c.prismatic ? "[0.1, 10]" : "[10, 10]") + ", duration: 1}\n";
+    const std::string text =
+        std::string("robot: ") + (c.prismatic ? "lift_arm.yaml" : "cicese-2dof") +
+        "\nunits: deg\ncontroller: " + c.controller +
+        "\ntask: {setpoint: " + (c.prismatic ? "[0.1, 10]" : "[10, 10]") + ", duration: 1}\n";
     std::string message;
     try {
       ParseConfig(text, "test.yaml", "tests/data/simlimits");
