@@ -8,31 +8,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "analysis/bounds/interval_jet.h"
 #include "analysis/bounds/interval_matrix.h"
-#include "models/scalars.h"
-
-namespace robocert {
-
-/// Forward-mode Jets over intervals: derivative enclosures of the templated dynamics.
-template <int N>
-using IntervalJet = ceres::Jet<Interval, N>;
-
-/// Structural zeros of a Jet over intervals (the value and every derivative exactly v and 0);
-/// found by argument-dependent lookup from the templated kinematics.
-template <int N>
-bool IsExactly(const IntervalJet<N>& x, double v) {
-  if (!IsExactly(x.a, v)) return false;
-  for (int k = 0; k < N; ++k)
-    if (!IsExactly(x.v[k], 0.0)) return false;
-  return true;
-}
-
-}  // namespace robocert
-
 #include "models/coriolis_impl.h"
 #include "models/gravity_impl.h"
 #include "models/local_frame_gravity_impl.h"
 #include "models/local_frame_inertia_impl.h"
+#include "models/scalars.h"
 
 namespace robocert::analysis {
 
@@ -244,8 +226,8 @@ std::unique_ptr<JetKernel> MakeJetKernel(const RobotModel<double>& robot) {
   }
 }
 
-/// The first joint, when gravity cannot depend on it: a revolute joint about the (fixed)
-/// gravity axis, or a prismatic joint perpendicular to gravity. Exact tests only.
+}  // namespace
+
 std::vector<bool> GravityIrrelevant(const RobotModel<double>& robot) {
   std::vector<bool> out(robot.dof(), false);
   const models::Joint<double>& first = robot.joints[0];
@@ -257,6 +239,8 @@ std::vector<bool> GravityIrrelevant(const RobotModel<double>& robot) {
   }
   return out;
 }
+
+namespace {
 
 /// M(q) never depends on the first joint: it moves the whole chain rigidly (D[0] = 0).
 std::vector<bool> InertiaIrrelevant(int dof) {

@@ -19,6 +19,11 @@ namespace robocert::analysis {
 /// The entries (i, j) with i ≤ j of a symmetric n × n matrix, row by row.
 std::vector<std::pair<int, int>> UpperTriangle(int n);
 
+/// The joints gravity cannot depend on, known from the model's structure: the first joint when
+/// it is revolute about the (fixed) gravity axis, or prismatic perpendicular to gravity. Exact
+/// tests only; size n.
+std::vector<bool> GravityIrrelevant(const models::RobotModel<double>& robot);
+
 /// |g_i(q)| for i = 0…n−1 [N·m or N]; derivatives from GravityJacobian.
 std::unique_ptr<BoxObjectives> MakeGravityObjectives(const models::RobotModel<double>& robot);
 
