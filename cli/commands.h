@@ -38,5 +38,8 @@ void AddIdentifyCommand(CLI::App& app, int* exit_code);
 /// `robocert tune CONFIG`: Li–Yu's tuning method; exit 0 when the specification is met and the
 /// tuned gains are certified, 1 when either fails, 3 inconclusive.
 void AddTuneCommand(CLI::App& app, int* exit_code);
+/// `robocert poses ROBOT --count N`: D-optimal static poses for gravity identification; exit 2
+/// when N is below the number of base parameters.
+void AddPosesCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

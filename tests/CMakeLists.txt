@@ -48,7 +48,7 @@ endfunction()
 set(integration_tests
   basin_command_test bounds_box_test bounds_command_test certify_command_test metrics_command_test
   model_command_test output_files_test robot_files_test simulate_command_test
-  identify_command_test tune_rule_command_test
+  identify_command_test tune_rule_command_test poses_command_test
   tune_command_test  # tests/cli
   config_test                 # runs `robocert simulate` on configs it writes
   controller_config_test      # runs `robocert simulate` on the shipped examples
