@@ -11,6 +11,7 @@
 #include <Eigen/SVD>
 #include <boost/random/sobol.hpp>
 
+#include "analysis/gravity/gravity_identification.h"
 #include "common/input_error.h"
 
 namespace robocert::analysis {
@@ -185,10 +186,13 @@ GravityPoseDesign DesignGravityPoses(const models::RobotModel<double>& robot,
   Eigen::MatrixXd stacked(candidates.size(), robot.dof());
   for (std::size_t c = 0; c < candidates.size(); ++c) stacked.row(c) = candidates[c].transpose();
   out.base = FindBaseParameters(robot, stacked);
-  if (options.count < out.base.rank)
+  // The identification's own minimum, so that a design is always enough for identify-gravity.
+  const int needed = std::max(out.base.rank, MinimumPoseCount(robot));
+  if (options.count < needed)
     throw InputError("--count", "count",
-                     "at least " + std::to_string(out.base.rank) + " poses, one per base " +
-                         "parameter of " + robot.name,
+                     "at least " + std::to_string(needed) + " poses (" + robot.name + " has " +
+                         std::to_string(out.base.rank) + " base parameters; identify-gravity " +
+                         "needs " + std::to_string(MinimumPoseCount(robot)) + " poses)",
                      std::to_string(options.count));
   const PoseRows rows = [&](const Eigen::VectorXd& q) {
     return Eigen::MatrixXd(BaseRegressor<double>(robot, q, out.base));

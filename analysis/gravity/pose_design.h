@@ -76,8 +76,8 @@ struct GravityPoseDesign {
 
 /// The design for `robot`: the base parameters from the candidates' stacked regressor, then
 /// SelectDOptimal on the candidates' base rows Y_b(q).
-/// @throws InputError when count is below the number of base parameters r (naming r: the
-/// identification needs at least one pose per base parameter) or candidates < count.
+/// @throws InputError when count is below max(r, MinimumPoseCount(robot)) (naming that number:
+/// identify-gravity accepts no fewer poses) or candidates < count.
 GravityPoseDesign DesignGravityPoses(const models::RobotModel<double>& robot,
                                      const PoseDesignOptions& options);
 
