@@ -42,5 +42,8 @@ void AddTuneCommand(CLI::App& app, int* exit_code);
 void AddSimulatePosesCommand(CLI::App& app, int* exit_code);
 /// `robocert identify-gravity ROBOT LOG.csv`: the base parameters of gravity from static torques.
 void AddIdentifyGravityCommand(CLI::App& app, int* exit_code);
+/// `robocert poses ROBOT --count N`: D-optimal static poses for gravity identification; exit 2
+/// when N is below the number of base parameters.
+void AddPosesCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

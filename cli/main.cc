@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   AddTuneCommand(app, &exit_code);
   AddSimulatePosesCommand(app, &exit_code);
   AddIdentifyGravityCommand(app, &exit_code);
+  AddPosesCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
