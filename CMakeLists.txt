@@ -58,9 +58,9 @@ include(cmake/robocert_kdl.cmake)
 
 # The layers, lowest first; each library links only the ones below it.
 set(ROBOCERT_LIBRARIES common models controllers response bounds simulation identification proofs
-    config tuning reports)
+    config tuning reports sweep)
 foreach(folder common models controllers analysis/response analysis/bounds analysis/simulation
-        analysis/identification proofs config tuning reports)
+        analysis/identification proofs config tuning reports sweep)
   add_subdirectory(${folder})
 endforeach()
 add_subdirectory(cli)

@@ -38,5 +38,8 @@ void AddIdentifyCommand(CLI::App& app, int* exit_code);
 /// `robocert tune CONFIG`: Li–Yu's tuning method; exit 0 when the specification is met and the
 /// tuned gains are certified, 1 when either fails, 3 inconclusive.
 void AddTuneCommand(CLI::App& app, int* exit_code);
+/// `robocert sweep SWEEP --out DIR` and `robocert sweep merge DIR... --out DIR`: a design of
+/// experiments over a config's numbers; exit 0 when every candidate has its line.
+void AddSweepCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

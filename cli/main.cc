@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   AddMetricsCommand(app, &exit_code);
   AddIdentifyCommand(app, &exit_code);
   AddTuneCommand(app, &exit_code);
+  AddSweepCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include "models/model_estimate.h"
 #include "models/reachable_box.h"
 #include "proofs/certified_slice.h"
+#include "proofs/checked_theorem.h"
 #include "proofs/equilibrium_torque.h"
 #include "proofs/meza/falsification.h"
 #include "proofs/pd_family/falsification.h"
@@ -304,6 +305,11 @@ Certificate Certify(const CertifyProblem& problem, const analysis::JointSpaceBou
             : IdealLoop(problem, bounds);
   }
   return certificate;
+}
+
+ControllerTheorem CheckTheorem(const CertifyProblem& problem,
+                               const analysis::JointSpaceBounds& bounds) {
+  return CheckedTheorem(problem, bounds, problem.simulation.plant);
 }
 
 models::JointBox CertifyBoundsBox(const CertifyProblem& problem) {

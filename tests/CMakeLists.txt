@@ -25,7 +25,8 @@ set(test_layers
   config config
   proofs proofs
   tuning tuning
-  reports reports)
+  reports reports
+  sweep sweep)
 
 # Sets `out` to the libraries a test in tests/`folder` links.
 function(robocert_test_layer folder out)
@@ -48,7 +49,8 @@ set(integration_tests
   basin_command_test bounds_box_test bounds_command_test certify_command_test metrics_command_test
   model_command_test output_files_test robot_files_test simulate_command_test
   identify_command_test tune_rule_command_test
-  tune_command_test  # tests/cli
+  tune_command_test sweep_command_test  # tests/cli
+  sweep_boundary_test         # config → cached bounds → the obligations of a sweep's candidates
   config_test                 # runs `robocert simulate` on configs it writes
   controller_config_test      # runs `robocert simulate` on the shipped examples
   certify_pipeline_test       # config → cached bounds → certificate, as `robocert certify`
