@@ -57,10 +57,14 @@ nlohmann::json Summary(const nlohmann::json& header, const std::vector<nlohmann:
   std::map<std::string, long> verdicts;
   for (const nlohmann::json& line : lines) ++verdicts[line.at("verdict").get<std::string>()];
   const long total = static_cast<long>(lines.size());
+  const auto certified = verdicts.find("certified");
+  const long certified_count = certified == verdicts.end() ? 0 : certified->second;
   nlohmann::json objectives = header.at("objectives");
   return {{"sweep", header.at("sweep")},
           {"candidates", total},
           {"verdicts", verdicts},
+          {"certified_fraction",
+           total ? static_cast<double>(certified_count) / static_cast<double>(total) : 0.0},
           {"qualified", front.qualified},
           {"qualified_verdict", QualifyingVerdict(header.at("evaluate"))},
           {"qualified_fraction", total ? static_cast<double>(front.qualified) / total : 0.0},
