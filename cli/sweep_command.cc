@@ -84,10 +84,12 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   command->add_flag("--resume", options->resume,
                     "continue the results in --out, losing none (refused for another sweep's)");
   command
-      ->add_option("--write-best", options->write_best,
-                   "N DIR: write the N best certified candidates as configs into DIR")
+      ->add_option(
+          "--write-best", options->write_best,
+          "N DIR: write the N best qualified candidates (summary.json ranked) as configs into DIR")
       ->expected(2);
-  command->add_flag("--mpi", options->mpi, "run under mpirun: rank 0 writes, the others evaluate");
+  command->add_flag("--mpi", options->mpi,
+                    "run under mpirun (not in this build: it says so and exits 2; use --shard)");
   AddCacheOptions(command, &options->cache);
   CLI::App* merge =
       command->add_subcommand("merge", "Join the results of shards into one results directory");
