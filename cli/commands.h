@@ -45,5 +45,8 @@ void AddIdentifyGravityCommand(CLI::App& app, int* exit_code);
 /// `robocert poses ROBOT --count N`: D-optimal static poses for gravity identification; exit 2
 /// when N is below the number of base parameters.
 void AddPosesCommand(CLI::App& app, int* exit_code);
+/// `robocert sweep SWEEP --out DIR` and `robocert sweep merge DIR... --out DIR`: a design of
+/// experiments over a config's numbers; exit 0 when every candidate has its line.
+void AddSweepCommand(CLI::App& app, int* exit_code);
 
 }  // namespace robocert::cli

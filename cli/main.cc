@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   AddSimulatePosesCommand(app, &exit_code);
   AddIdentifyGravityCommand(app, &exit_code);
   AddPosesCommand(app, &exit_code);
+  AddSweepCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
