@@ -84,6 +84,7 @@ std::string RobotYamlText(const models::RobotModel<double>& robot, const std::st
     if (joint.viscous_friction != 0.0 || joint.coulomb_friction != 0.0)
       out << "    friction: {viscous: " << Number(joint.viscous_friction)
           << ", coulomb: " << Number(joint.coulomb_friction) << "}\n";
+    if (joint.armature != 0.0) out << "    armature: " << Number(joint.armature) << "\n";
     const Eigen::Matrix3d& I = link.inertia;
     out << "    link:\n"
         << "      name: " << Quoted(link.name) << "\n"

@@ -27,6 +27,7 @@ TEST(RobotYamlWriter, EveryCatalogRobotReadsBackWithTheSameGravityAndInertia) {
       EXPECT_EQ(back.links[k].mass, robot.links[k].mass) << name;
       EXPECT_EQ(back.joints[k].position_lower, robot.joints[k].position_lower) << name;
       EXPECT_EQ(back.joints[k].effort_limit, robot.joints[k].effort_limit) << name;
+      EXPECT_EQ(back.joints[k].armature, robot.joints[k].armature) << name;
     }
     for (int trial = 0; trial < 10; ++trial) {
       Eigen::VectorXd q(robot.dof());
