@@ -25,7 +25,7 @@ simulation:
   max_steps_per_second: 20000   # 20 integrator steps a period: a diverging run stops early
 certify:
   samples: 16
-  time_limit: 10    # s for the 7-joint bounds (inconclusive rather than slow)
+  max_boxes: 500    # a bounds search: loose but sound 7-joint bounds, the same on any machine
 tune:
   step: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2]   # rad
   hold: 20.0

@@ -11,7 +11,7 @@
 #include "common/sha256.h"
 #include "common/text_file.h"
 #include "config/key_path.h"
-#include "config/yaml_archive.h"
+#include "controllers/yaml_archive.h"
 #include "models/yaml_reader.h"
 #include "models/yaml_values.h"
 

@@ -5,10 +5,10 @@
 
 #include "common/input_error.h"
 #include "common/text_file.h"
-#include "config/yaml_archive.h"
 #include "controllers/joint_units.h"
 #include "controllers/law_reading.h"
 #include "controllers/tuning_rules.h"
+#include "controllers/yaml_archive.h"
 #include "models/yaml_reader.h"
 #include "models/yaml_values.h"
 
