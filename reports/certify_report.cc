@@ -12,6 +12,7 @@
 #include "controllers/controller_config.h"
 #include "reports/number_format.h"
 #include "reports/report_plots.h"
+#include "reports/reproducibility_section.h"
 
 namespace robocert::reports {
 namespace {
@@ -578,15 +579,6 @@ Section FalsificationSection(const CertifyRecord& record) {
   return s;
 }
 
-Section ReproducibilitySection(const CertifyRecord& record) {
-  const Provenance& p = record.provenance;
-  return {"Reproducibility",
-          {BulletList{{"robocert " + p.robocert_version + ", git commit " + p.git_commit,
-                       "config " + p.config + ", config hash " + p.config_hash + " (FNV-1a 64)",
-                       "command line: " + p.command_line, "date (UTC): " + p.date,
-                       "certify run time: " + FormatNumber(record.seconds, 3) + " s"}}}};
-}
-
 }  // namespace
 
 Validity Validate(const ReportOptions& o) {
@@ -634,7 +626,7 @@ Document BuildCertifyReport(const CertifyRecord& record, const ReportOptions& op
                 SliceSection(record, options),
                 SimulationSection(record, options.gnuplot),
                 FalsificationSection(record),
-                ReproducibilitySection(record)};
+                ReproducibilitySection(record.provenance, "certify", record.seconds)};
   return d;
 }
 

@@ -9,6 +9,7 @@
 #include "analysis/identification/step_fit.h"
 #include "reports/number_format.h"
 #include "reports/report_plots.h"
+#include "reports/reproducibility_section.h"
 
 namespace robocert::reports {
 namespace {
@@ -251,15 +252,6 @@ Section CertificateSection(const tuning::TuneResult& r) {
   return s;
 }
 
-Section ReproducibilitySection(const TuneRecord& record) {
-  const Provenance& p = record.provenance;
-  return {"Reproducibility",
-          {BulletList{{"robocert " + p.robocert_version + ", git commit " + p.git_commit,
-                       "config " + p.config + ", config hash " + p.config_hash + " (FNV-1a 64)",
-                       "command line: " + p.command_line, "date (UTC): " + p.date,
-                       "tune run time: " + FormatNumber(record.seconds, 3) + " s"}}}};
-}
-
 }  // namespace
 
 Document BuildTuneReport(const TuneRecord& record, const GnuplotOptions& gnuplot) {
@@ -278,7 +270,7 @@ Document BuildTuneReport(const TuneRecord& record, const GnuplotOptions& gnuplot
   }
   d.sections.push_back(SumSection(r));
   d.sections.push_back(CertificateSection(r));
-  d.sections.push_back(ReproducibilitySection(record));
+  d.sections.push_back(ReproducibilitySection(record.provenance, "tune", record.seconds));
   return d;
 }
 

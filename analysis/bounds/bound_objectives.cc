@@ -51,15 +51,6 @@ VectorX<Interval> Offsets(const Box& box, const Eigen::VectorXd& c) {
   return d;
 }
 
-/// Both enclose the same set, so their intersection does too.
-Interval Intersect(const Interval& a, const Interval& b) {
-  const double lo = std::max(a.lower(), b.lower());
-  const double hi = std::min(a.upper(), b.upper());
-  if (lo > hi)
-    throw std::logic_error("two enclosures of the same value are disjoint: a soundness bug");
-  return Interval(lo, hi);
-}
-
 int SignOf(const Interval& x) {
   if (x.lower() > 0.0) return 1;
   if (x.upper() < 0.0) return -1;
@@ -227,6 +218,15 @@ std::unique_ptr<JetKernel> MakeJetKernel(const RobotModel<double>& robot) {
 }
 
 }  // namespace
+
+/// Both enclose the same set, so their intersection does too.
+Interval Intersect(const Interval& a, const Interval& b) {
+  const double lo = std::max(a.lower(), b.lower());
+  const double hi = std::min(a.upper(), b.upper());
+  if (lo > hi)
+    throw std::logic_error("two enclosures of the same value are disjoint: a soundness bug");
+  return Interval(lo, hi);
+}
 
 std::vector<bool> GravityIrrelevant(const RobotModel<double>& robot) {
   std::vector<bool> out(robot.dof(), false);

@@ -24,6 +24,10 @@ std::vector<std::pair<int, int>> UpperTriangle(int n);
 /// tests only; size n.
 std::vector<bool> GravityIrrelevant(const models::RobotModel<double>& robot);
 
+/// a ∩ b for two enclosures of the same value (both contain it, so their intersection does).
+/// Throws std::logic_error when they are disjoint: one of them is not an enclosure.
+Interval Intersect(const Interval& a, const Interval& b);
+
 /// |g_i(q)| for i = 0…n−1 [N·m or N]; derivatives from GravityJacobian.
 std::unique_ptr<BoxObjectives> MakeGravityObjectives(const models::RobotModel<double>& robot);
 

@@ -129,15 +129,6 @@ std::unique_ptr<CombinedRegressorKernel> MakeKernel(const RobotModel<double>& ro
   }
 }
 
-/// Both enclose the same set, so their intersection does too.
-Interval Intersect(const Interval& a, const Interval& b) {
-  const double lo = std::max(a.lower(), b.lower());
-  const double hi = std::min(a.upper(), b.upper());
-  if (lo > hi)
-    throw std::logic_error("two enclosures of the same value are disjoint: a soundness bug");
-  return Interval(lo, hi);
-}
-
 /// Objectives f_j = max_Δβ |(Y(q) E Δβ)_j| = Σ_i |(Y E)_ji| h_i for j < n, then the norm's
 /// bound sqrt(Σ_j f_j²). A = Y E is enclosed in the mean-value form A(c) + Σ_k ∂A/∂q_k(B)
 /// (B_k − c_k), intersected with its natural enclosure; |∂f_j/∂q_k| ≤ Σ_i |∂A_ji/∂q_k| h_i.
